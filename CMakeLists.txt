@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(asmplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ASMPLAN_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(ASMPLAN_BENCHMARKS "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(GTest REQUIRED)
+
+add_library(asmplan_warnings INTERFACE)
+target_compile_options(asmplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(ASMPLAN_WERROR)
+  target_compile_options(asmplan_warnings INTERFACE -Werror)
+endif()
+
+# The tool version written into every output file (DESIGN: conventions).
+add_compile_definitions(ASMPLAN_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(geometry)
+add_subdirectory(relations)
+add_subdirectory(motion)
+add_subdirectory(sequencing)
+add_subdirectory(apps)
+add_subdirectory(datasets)
+
+enable_testing()
+add_subdirectory(tests)

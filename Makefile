@@ -1,0 +1,49 @@
+# The README's commands. Each installs what is missing, configures and builds first.
+BUILD   ?= build
+JOBS    ?= $(shell nproc)
+OUT     ?= out
+WERROR  := $(if $(CI),ON,OFF)
+
+# Debian packages the build needs (pagmo2 only for the side-by-side benchmark).
+PACKAGES := cmake ninja-build g++ make pkg-config \
+  libcgal-dev libgmp-dev libmpfr-dev libembree-dev libassimp-dev libeigen3-dev \
+  libnlopt-cxx-dev libboost-graph-dev libtbb-dev nlohmann-json3-dev libcli11-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
+
+SAMPLE := datasets/chainsaw/assembly.json
+
+.PHONY: all deps configure build run test bench clean
+
+all: build
+
+deps:
+	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing: $$missing" >&2; \
+	    DEBIAN_FRONTEND=noninteractive apt-get update -q >/dev/null && \
+	    DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing >/dev/null || exit 1; \
+	  else \
+	    echo "missing packages; run: sudo apt-get install -y $$missing" >&2; exit 1; \
+	  fi; \
+	fi
+
+configure: deps
+	@[ -f $(BUILD)/build.ninja ] || cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DASMPLAN_WERROR=$(WERROR)
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@mkdir -p $(OUT)
+	$(BUILD)/apps/asm-relations $(BUILD)/datasets/chainsaw/assembly.json --inspect
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+bench: build
+	@mkdir -p $(OUT)
+	$(BUILD)/tests/bench/run_benchmarks.sh $(BUILD) $(OUT)
+
+clean:
+	rm -rf $(BUILD) $(OUT)

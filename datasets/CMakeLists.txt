@@ -1,0 +1,1 @@
+# Dataset generators (chainsaw, primitives) are added here; see datasets/README.md.

@@ -1,0 +1,1 @@
+# asm-motion (grasps, placements, ConCERRT) is not built yet; see docs/architecture.md.

@@ -1,0 +1,2 @@
+// Placeholder until contact detection lands.
+namespace asmplan::relations {}

@@ -1,0 +1,1 @@
+#include "relations/part_graph.hpp"

@@ -1,0 +1,1 @@
+#include "relations/relations_io.hpp"

@@ -1,0 +1,2 @@
+#pragma once
+#include "relations/relation_set.hpp"

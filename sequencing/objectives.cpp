@@ -1,0 +1,2 @@
+// Placeholder until the sequencing module lands.
+namespace asmplan::sequencing {}

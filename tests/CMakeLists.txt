@@ -1,0 +1,23 @@
+include(GoogleTest)
+
+# One GoogleTest executable per module folder; every tests/<module>/*_test.cpp belongs to it.
+function(asmplan_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${module}_tests ${sources})
+  target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock asmplan_warnings)
+  target_compile_definitions(${module}_tests PRIVATE
+    ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+asmplan_module_tests(geometry asmplan_geometry nlohmann_json::nlohmann_json)
+asmplan_module_tests(relations asmplan_relations asmplan_geometry nlohmann_json::nlohmann_json TBB::tbb)
+asmplan_module_tests(sequencing asmplan_sequencing asmplan_relations_model TBB::tbb)
+asmplan_module_tests(apps asmplan_cli)
+
+if(ASMPLAN_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
