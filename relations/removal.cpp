@@ -507,7 +507,7 @@ std::vector<Removal> removal_directions(const geometry::Assembly& assembly, cons
 
 IntMatrix free_matrix(const std::vector<Removal>& removal) {
   const auto n = static_cast<Eigen::Index>(removal.size());
-  IntMatrix free = IntMatrix::Zero(n, n);
+  IntMatrix free = IntMatrix::Ones(n, n);
   for (const Removal& r : removal) {
     for (Eigen::Index i = 0; i < n; ++i) {
       if (i == r.part) continue;

@@ -69,7 +69,8 @@ std::vector<Eigen::Vector3d> contact_directions(const std::vector<Contact>& cont
 std::vector<Removal> removal_directions(const geometry::Assembly& assembly, const std::vector<Contact>& contacts,
                                         const RemovalOptions& options = {});
 
-/// X^cf from the masks: [i][k] = 1 when some direction of D_k is free w.r.t. i; diagonal 0.
+/// X^cf from the masks: [i][k] = 1 when some direction of D_k is free w.r.t. i; the diagonal is
+/// 1, like free_mask[part] (a part does not constrain itself).
 IntMatrix free_matrix(const std::vector<Removal>& removal);
 
 /// Index of the direction of `removal` within `max_angle` radians of `direction`, if any (tests

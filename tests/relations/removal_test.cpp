@@ -192,7 +192,7 @@ TEST(RemovalDirections, BlockOnPlate) {
   const IntMatrix free = free_matrix(removal);
   EXPECT_EQ(free(0, 1), 1);
   EXPECT_EQ(free(1, 0), 1);
-  EXPECT_EQ(free(0, 0), 0);
+  EXPECT_EQ(free(0, 0), 1);
 }
 
 TEST(RemovalDirections, PegInThroughHoleOnlyAlongTheAxis) {
@@ -260,7 +260,7 @@ TEST(RemovalDirections, SinglePartAndDeterministicOrder) {
   const auto removal = removal_directions(one, {});
   ASSERT_EQ(removal.size(), 1U);
   EXPECT_EQ(removal[0].free_mask.size(), 1U);
-  EXPECT_EQ(free_matrix(removal), IntMatrix::Zero(1, 1));
+  EXPECT_EQ(free_matrix(removal), IntMatrix::Ones(1, 1));
   const auto again = removal_directions(block_on_plate(), {});
   const auto first = removal_directions(block_on_plate(), {});
   ASSERT_EQ(again.size(), first.size());

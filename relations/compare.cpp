@@ -1,0 +1,151 @@
+#include "relations/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+namespace asmplan::relations {
+
+namespace {
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::string fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+/// Accumulates one summary; finish() turns the sums into means.
+struct SummaryAccumulator {
+  CategorySummary summary;
+  double sum = 0.0, sum_abs = 0.0;
+
+  void add(const ComparisonRow& row) {
+    ++summary.pairs;
+    const int difference = row.doc_kinematic - row.doc_table;
+    if (difference == 0) ++summary.agree;
+    sum += difference;
+    sum_abs += std::abs(difference);
+  }
+  CategorySummary finish() {
+    if (summary.pairs > 0) {
+      summary.mean_difference = sum / summary.pairs;
+      summary.mean_absolute_difference = sum_abs / summary.pairs;
+    }
+    return summary;
+  }
+};
+
+std::string padded(const std::string& text, std::size_t width) {
+  return text.size() >= width ? text + " " : text + std::string(width - text.size(), ' ');
+}
+
+}  // namespace
+
+std::string free_motion_names(const std::array<bool, 12>& free_motion) {
+  std::string out;
+  for (std::size_t j = 0; j < free_motion.size(); ++j) {
+    if (!free_motion[j]) continue;
+    if (!out.empty()) out += ' ';
+    out += kMotionNames[j];
+  }
+  return out.empty() ? "none" : out;
+}
+
+Comparison compare_methods(const std::vector<NamedRelations>& inputs) {
+  Comparison out;
+  std::map<Category, SummaryAccumulator> by_category;
+  SummaryAccumulator total;
+  for (const NamedRelations& input : inputs) {
+    const RelationSet& rs = input.relations;
+    for (const Contact& c : rs.contacts) {
+      if (c.reference >= c.moving) continue;
+      ComparisonRow row;
+      row.assembly = input.name;
+      row.reference = rs.parts[static_cast<std::size_t>(c.reference)].name;
+      row.moving = rs.parts[static_cast<std::size_t>(c.moving)].name;
+      row.category = c.category;
+      row.doc_table = c.doc_table;
+      row.doc_kinematic = c.doc_kinematic;
+      row.free_motion = c.free_motion;
+      if (rs.free.size() != 0) {
+        row.moving_removable = rs.free(c.reference, c.moving) != 0;
+        row.reference_removable = rs.free(c.moving, c.reference) != 0;
+      }
+      auto& acc = by_category[c.category];
+      acc.summary.category = c.category;
+      acc.add(row);
+      total.add(row);
+      out.rows.push_back(std::move(row));
+    }
+  }
+  for (auto& [category, acc] : by_category) out.categories.push_back(acc.finish());
+  out.total = total.finish();
+  return out;
+}
+
+void print_comparison(const Comparison& comparison, std::ostream& out) {
+  std::size_t w_assembly = 8, w_part = 9;
+  for (const auto& r : comparison.rows) {
+    w_assembly = std::max(w_assembly, r.assembly.size() + 1);
+    w_part = std::max({w_part, r.reference.size() + 1, r.moving.size() + 1});
+  }
+  out << padded("assembly", w_assembly) << padded("reference", w_part) << padded("moving", w_part)
+      << padded("category", 13) << "table kin.  removable(k/i)  free motions of moving\n";
+  for (const auto& r : comparison.rows) {
+    out << padded(r.assembly, w_assembly) << padded(r.reference, w_part) << padded(r.moving, w_part)
+        << padded(to_string(r.category), 13) << padded(std::to_string(r.doc_table), 6)
+        << padded(std::to_string(r.doc_kinematic), 6)
+        << padded(std::string(r.moving_removable ? "yes" : "no") + "/" + (r.reference_removable ? "yes" : "no"), 15)
+        << free_motion_names(r.free_motion) << "\n";
+  }
+  out << "\n" << padded("category", 13) << "pairs  agree  agreement  mean(kin-table)  mean|kin-table|\n";
+  auto line = [&](const std::string& name, const CategorySummary& s) {
+    const double agreement = s.pairs > 0 ? 100.0 * s.agree / s.pairs : 0.0;
+    out << padded(name, 13) << padded(std::to_string(s.pairs), 7) << padded(std::to_string(s.agree), 7)
+        << padded(fixed(agreement, 1) + " %", 11) << padded(fixed(s.mean_difference, 2), 17)
+        << fixed(s.mean_absolute_difference, 2) << "\n";
+  };
+  for (const auto& s : comparison.categories) line(to_string(s.category), s);
+  line("all", comparison.total);
+}
+
+std::string comparison_csv(const Comparison& comparison) {
+  std::ostringstream out;
+  out << "assembly,reference,moving,category,doc_table,doc_kinematic,difference,free_motions,moving_removable,"
+         "reference_removable\n";
+  for (const auto& r : comparison.rows) {
+    out << csv_field(r.assembly) << ',' << csv_field(r.reference) << ',' << csv_field(r.moving) << ','
+        << to_string(r.category) << ',' << r.doc_table << ',' << r.doc_kinematic << ','
+        << (r.doc_kinematic - r.doc_table) << ',' << free_motion_names(r.free_motion) << ','
+        << (r.moving_removable ? 1 : 0) << ',' << (r.reference_removable ? 1 : 0) << '\n';
+  }
+  return out.str();
+}
+
+std::string comparison_summary_csv(const Comparison& comparison) {
+  std::ostringstream out;
+  out << "category,pairs,agree,agreement,mean_difference,mean_absolute_difference\n";
+  auto line = [&](const std::string& name, const CategorySummary& s) {
+    const double agreement = s.pairs > 0 ? static_cast<double>(s.agree) / s.pairs : 0.0;
+    out << name << ',' << s.pairs << ',' << s.agree << ',' << fixed(agreement, 4) << ','
+        << fixed(s.mean_difference, 4) << ',' << fixed(s.mean_absolute_difference, 4) << '\n';
+  };
+  for (const auto& s : comparison.categories) line(to_string(s.category), s);
+  line("all", comparison.total);
+  return out.str();
+}
+
+}  // namespace asmplan::relations
