@@ -33,8 +33,9 @@ struct RawAssembly {
   std::optional<std::string> base;
 };
 
-/// Relative volume below which a part is flat (volume <= this * bbox diagonal^3).
-constexpr double kRelativeZeroVolume = 1e-9;
+/// A part is flat when volume <= this * bbox diagonal * surface area: thinner than a millionth of
+/// its size, which is also the noise of float coordinates (assimp reads single precision).
+constexpr double kRelativeZeroVolume = 1e-6;
 /// An assembly smaller than this (mm) was probably written in metres.
 constexpr double kSuspiciouslySmallMm = 1.0;
 
@@ -147,6 +148,12 @@ void check_coordinates(const RawPart& raw) {
   }
 }
 
+double surface_area(const Mesh& mesh) {
+  double twice = 0.0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) twice += triangle_normal_scaled(mesh, t).norm();
+  return twice / 2.0;
+}
+
 Part finish_part(RawPart raw, double mm_per_unit, std::vector<Finding>& findings) {
   raw.mesh = scaled(raw.mesh, mm_per_unit);
   check_coordinates(raw);
@@ -157,8 +164,7 @@ Part finish_part(RawPart raw, double mm_per_unit, std::vector<Finding>& findings
   part.label = raw.label ? *raw.label : label_from_name(raw.name);
   part.mass = mass_properties(raw.mesh);
   part.bbox = bounding_box(raw.mesh);
-  const double diagonal = part.bbox.diagonal().norm();
-  if (!(std::abs(part.mass.volume) > kRelativeZeroVolume * diagonal * diagonal * diagonal))
+  if (!(std::abs(part.mass.volume) > kRelativeZeroVolume * part.bbox.diagonal().norm() * surface_area(raw.mesh)))
     fail_part(raw, "zero volume (a flat or open sheet, not a solid)");
   part.mesh = std::move(raw.mesh);
   part.source = raw.source.string();

@@ -5,6 +5,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <system_error>
 
@@ -33,10 +35,20 @@ Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
   return Eigen::Affine3d(out);
 }
 
+/// glTF ids assimp uses for unnamed glTF nodes and meshes: "nodes[3]", "meshes[0]".
+bool is_gltf_id(const std::string& name) {
+  for (const std::string prefix : {"nodes[", "meshes["}) {
+    if (!name.starts_with(prefix) || !name.ends_with("]") || name.size() == prefix.size() + 1) continue;
+    const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - 1);
+    if (std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) return true;
+  }
+  return false;
+}
+
 /// Assimp invents these when the file has no name for a node or mesh.
 bool is_placeholder_name(const std::string& name, const std::filesystem::path& file) {
   return name.empty() || name == "defaultobject" || name.front() == '<' || name.front() == '$' ||
-         name == file.filename().string();
+         name == file.filename().string() || is_gltf_id(name);
 }
 
 /// Appends the triangles of `mesh`, mapped by `pose`, to `out`.

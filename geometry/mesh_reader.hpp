@@ -18,7 +18,8 @@ struct NodeMesh {
  * One entry per scene node that carries triangles, in depth-first order of the node hierarchy.
  * Transforms are accumulated from the root (global = parent_global * local) and applied to the
  * vertices here; a mirroring transform (det < 0) reverses the winding so outward stays outward.
- * Assimp placeholder names ("defaultobject", "<STL_BINARY>", the file's own name) come back as "".
+ * Assimp placeholder names ("defaultobject", "<STL_BINARY>", glTF ids "nodes[3]", the file's own
+ * name) come back as "".
  * Points and lines are ignored. The file's axes are kept (no COLLADA up-axis conversion).
  * @throws MeshError naming the file: missing, empty, unreadable, unknown format, no triangles.
  */
