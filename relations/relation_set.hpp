@@ -91,20 +91,32 @@ struct RelationFinding {
   std::string message;  ///< one line, names the parts
 };
 
+/// A set of parts as a bitmask: bit i of word i / 64 is part i (motion data, SPEC 4.1 eq. 2).
+using PartMask = std::vector<std::uint64_t>;
+
 /// Motion data of SPEC 4.1 eq. 2 and 4.2 eq. 5; written by asm-motion, read by asm-sequence.
 /// Fields are documented in docs/formats.md ("motion" section of relations.json).
 struct MotionData {
   /// feasible[i][k] = 1 when some motion set of part k is feasible w.r.t. part i (pairwise, eq. 2).
+  /// Empty (0 x 0) when not given.
   IntMatrix feasible;
-  /// Per part k, its motion sets; set s is feasible w.r.t. part i when bit i of set_masks[k][s] is
-  /// set (strict eq. 2: one set feasible w.r.t. all earlier parts at once). Empty: pairwise only.
-  std::vector<std::vector<std::vector<std::uint64_t>>> set_masks;
-  /// Uncertainty scores US (eq. 4) per part: picking, transport, and assembly (by number of earlier
-  /// parts in contact, max over placements); empty when no uncertainty data.
-  struct Scores {
-    double pick = 1.0, transport = 1.0, assembly = 1.0;
+  /// Per part k, its motion sets (grasp, trajectory, placement); set s is feasible w.r.t. part i
+  /// when bit i of set_masks[k][s] is set (strict eq. 2: one set feasible w.r.t. all earlier parts
+  /// at once). Empty: pairwise only.
+  std::vector<std::vector<PartMask>> set_masks;
+  /// Uncertainty score US (eq. 4) of assembling a part into one subassembly: `with` holds the
+  /// earlier parts the policy was planned against (the part's neighbourhood present), `score` the
+  /// US of the best placement for it.
+  struct AssemblyScore {
+    PartMask with;
+    double score = 1.0;
   };
-  std::vector<Scores> uncertainty;
+  /// Uncertainty scores US (eq. 4) per part: picking, transport, and assembly per subassembly.
+  struct Scores {
+    double pick = 1.0, transport = 1.0;
+    std::vector<AssemblyScore> assembly;
+  };
+  std::vector<Scores> uncertainty;  ///< empty when no uncertainty data, else one per part
 };
 
 struct RelationSet {

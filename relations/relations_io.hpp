@@ -1,2 +1,53 @@
 #pragma once
+/// relations.json (format "asmplan.relations", version 1) reader and writer, CSV matrices and the
+/// part graph as DOT. The format is documented in docs/formats.md; the reader accepts a hand-written
+/// file holding only `parts` (name, label, base, centroid) and `matrices` contact, free and doc.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "geometry/errors.hpp"
 #include "relations/relation_set.hpp"
+
+namespace asmplan::relations {
+
+/// A relations.json that cannot be read: malformed JSON, wrong format or version, a missing or
+/// mistyped field, sizes that disagree. The one-line message names the file and the field.
+class RelationsFormatError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+inline constexpr const char* kRelationsFormat = "asmplan.relations";
+inline constexpr int kRelationsVersion = 1;
+
+/// Reads and validates a relations.json. Throws RelationsFormatError.
+RelationSet read_relations(const std::filesystem::path& path);
+
+/// Validates and converts a parsed document; `source_name` prefixes every error message.
+/// Missing optional parts: doc_table / doc_kinematic are taken from `doc` when `method` says so,
+/// doc_kinematic is derived from free_motion when that is given, otherwise they stay empty (0 x 0);
+/// free_motion, contacts, removal, motion and findings stay empty.
+RelationSet relations_from_json(const nlohmann::json& document, const std::string& source_name);
+
+/// The whole set as a relations.json document (empty matrices and sections are left out).
+nlohmann::json to_json(const RelationSet& relations);
+
+/// One matrix as CSV: a header row of part names (first cell empty), then one row per reference
+/// part i starting with its name.
+std::string relations_csv(const IntMatrix& matrix, const std::vector<PartInfo>& parts);
+
+/// Writes every non-empty matrix as `<dir>/<name>.csv` (contact, free, doc, doc_table,
+/// doc_kinematic, free_<motion> for the 12 motions); creates `dir`. Throws InputError when a file
+/// cannot be written.
+void write_relations_csv(const RelationSet& relations, const std::filesystem::path& dir);
+
+/// The part graph (parts as nodes, the base drawn bold, contacts as edges labelled with category
+/// and table/kinematic DoC) in Graphviz DOT.
+std::string part_graph_dot(const RelationSet& relations);
+
+/// Bitmask helpers of the file's hex encoding: the mask as one hexadecimal number, bit b = entry b.
+std::string mask_to_hex(const std::vector<std::uint64_t>& words, std::size_t bits);
+
+}  // namespace asmplan::relations

@@ -1,0 +1,191 @@
+#include "sequencing/plan.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "sequencing/availability.hpp"
+
+namespace asmplan::sequencing {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr ObjectiveKind kAllObjectives[] = {ObjectiveKind::difficulty, ObjectiveKind::efficiency, ObjectiveKind::uncertainty};
+
+bool computable(const AssemblyProblem& problem, ObjectiveKind kind) {
+  return kind != ObjectiveKind::uncertainty || problem.objective_functions().has_uncertainty();
+}
+
+const std::string& name_of(const AssemblyProblem& problem, int part) {
+  return problem.relations().parts[static_cast<std::size_t>(part)].name;
+}
+
+/// Every objective of an order (selected or not): the value when available, null when it has no
+/// data, 1 when the order is not available (SPEC 4.1).
+json objectives_json(const AssemblyProblem& problem, const TrialBest& best) {
+  json out = json::object();
+  for (ObjectiveKind kind : kAllObjectives) {
+    if (!computable(problem, kind)) out[to_string(kind)] = nullptr;
+    else out[to_string(kind)] = best.available() ? problem.objective(kind, best.order) : 1.0;
+  }
+  return out;
+}
+
+/// Mean and (population) standard deviation of each objective over the available trials' bests.
+json statistics_json(const AssemblyProblem& problem, const TrialsResult& result) {
+  json out = json::object();
+  for (ObjectiveKind kind : kAllObjectives) {
+    if (!computable(problem, kind)) {
+      out[to_string(kind)] = nullptr;
+      continue;
+    }
+    std::vector<double> values;
+    for (const auto& b : result.best)
+      if (b.available()) values.push_back(problem.objective(kind, b.order));
+    if (values.empty()) {
+      out[to_string(kind)] = nullptr;
+      continue;
+    }
+    // Welford's update: exact for equal values (std 0), stable otherwise.
+    double mean = 0.0, squares = 0.0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double delta = values[i] - mean;
+      mean += delta / static_cast<double>(i + 1);
+      squares += delta * (values[i] - mean);
+    }
+    const double variance = squares / static_cast<double>(values.size());
+    out[to_string(kind)] = {{"mean", mean}, {"std", std::sqrt(variance)}};
+  }
+  return out;
+}
+
+json steps_json(const AssemblyProblem& problem, const Order& order) {
+  const auto& rs = problem.relations();
+  json steps = json::array();
+  PartSet earlier(problem.parts());
+  for (std::size_t p = 0; p < order.size(); ++p) {
+    const int k = order[p];
+    json touches = json::array();
+    int constraint = 0;
+    for (std::size_t q = 0; q < p; ++q) {
+      if (rs.contact(order[q], k) == 1) touches.push_back(name_of(problem, order[q]));
+      constraint += rs.doc(order[q], k);
+    }
+    json step = {{"part", name_of(problem, k)},
+                 {"label", rs.parts[static_cast<std::size_t>(k)].label},
+                 {"touches", std::move(touches)},
+                 {"constraint", constraint}};
+    const auto insertion = insertion_direction(rs, order, p);
+    step["insertion"] = insertion ? json::array({insertion->x(), insertion->y(), insertion->z()}) : json(nullptr);
+    json violated = json::array();
+    if (p > 0) {
+      const StepViolations v = problem.constraints().check(k, earlier);
+      if (v.sequence) violated.push_back("sequence");
+      if (v.connection) violated.push_back("connection");
+      if (v.motion) violated.push_back("motion");
+    }
+    step["violates"] = std::move(violated);
+    steps.push_back(std::move(step));
+    earlier.insert(k);
+  }
+  return steps;
+}
+
+std::string number_text(double value) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> insertion_direction(const relations::RelationSet& rs, const Order& order, std::size_t position) {
+  if (position == 0 || rs.removal.empty()) return std::nullopt;
+  const relations::Removal& removal = rs.removal[static_cast<std::size_t>(order[position])];
+  for (std::size_t d = 0; d < removal.directions.size(); ++d) {
+    bool free_from_all = true;
+    for (std::size_t q = 0; q < position && free_from_all; ++q) free_from_all = removal.free(order[q], d);
+    if (free_from_all) return -removal.directions[d];
+  }
+  return std::nullopt;
+}
+
+json plan_json(const AssemblyProblem& problem, const relations::PartGraph& graph, const TrialOptions& options,
+               const TrialsResult& result, const std::string& source) {
+  const TrialBest& best = result.overall_best();
+  json plan;
+  plan["format"] = kPlanFormat;
+  plan["version"] = kPlanVersion;
+  plan["tool_version"] = ASMPLAN_VERSION;
+  plan["source"] = source;
+  plan["available"] = best.available();
+  json order = json::array(), labels = json::array();
+  for (int k : best.order) {
+    order.push_back(name_of(problem, k));
+    labels.push_back(problem.relations().parts[static_cast<std::size_t>(k)].label);
+  }
+  plan["order"] = std::move(order);
+  plan["labels"] = std::move(labels);
+  plan["objectives"] = objectives_json(problem, best);
+  plan["violations"] = static_cast<int>(best.e.violation);
+  json optimised = json::array();
+  for (ObjectiveKind kind : problem.objective_kinds()) optimised.push_back(to_string(kind));
+  plan["optimised"] = std::move(optimised);
+  plan["available_rate"] = result.available_rate();
+  plan["available_trials"] = result.available_trials();
+  plan["trials"] = options.trials;
+  plan["generations"] = options.generations;
+  plan["population"] = result.population;
+  plan["algorithm"] = to_string(options.algorithm);
+  plan["init"] = to_string(options.init);
+  plan["feasibility"] = to_string(problem.constraints().sequence_feasibility());
+  plan["seed"] = options.seed;
+  plan["rates"] = {{"crossover", options.rates.crossover},
+                   {"swap", options.rates.swap},
+                   {"insertion", options.rates.insertion},
+                   {"cut_and_paste", options.rates.cut_and_paste},
+                   {"break_and_join", options.rates.break_and_join}};
+  plan["statistics"] = statistics_json(problem, result);
+  plan["pareto_size"] = result.pareto.size();
+  plan["steps"] = steps_json(problem, best.order);
+  json warnings = json::array();
+  for (const auto& w : problem.warnings()) warnings.push_back(w);
+  plan["warnings"] = std::move(warnings);
+  if (!best.available()) {
+    const AvailabilityReport report = analyse_availability(problem, graph);
+    plan["available_order_exists"] = report.exists ? json(*report.exists) : json(nullptr);
+    json culprits = json::array();
+    for (const auto& c : report.culprits) culprits.push_back({{"part", name_of(problem, c.part)}, {"reason", c.reason}});
+    plan["culprits"] = std::move(culprits);
+  }
+  return plan;
+}
+
+std::string pareto_csv(const AssemblyProblem& problem, const TrialsResult& result) {
+  std::ostringstream out;
+  out << "order";
+  for (ObjectiveKind kind : problem.objective_kinds()) out << ',' << to_string(kind);
+  out << '\n';
+  for (const auto& member : result.pareto) {
+    std::string names;
+    for (int k : member.x) names += (names.empty() ? "" : " ") + name_of(problem, k);
+    out << csv_field(names);
+    for (double f : member.e.f) out << ',' << number_text(f);
+    out << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace asmplan::sequencing

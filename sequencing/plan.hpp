@@ -1,0 +1,32 @@
+#pragma once
+/// The outputs of asm-sequence: plan.json ("asmplan.plan", version 1) and pareto.csv, both
+/// documented in docs/formats.md.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "relations/part_graph.hpp"
+#include "sequencing/problem.hpp"
+#include "sequencing/trials.hpp"
+
+namespace asmplan::sequencing {
+
+inline constexpr const char* kPlanFormat = "asmplan.plan";
+inline constexpr int kPlanVersion = 1;
+
+/// The insertion direction of the part at `position` of `order`: the first of its removal
+/// directions free w.r.t. all earlier parts, negated; nullopt for the base, without removal data,
+/// or when no single direction is free from all of them (possible under pairwise feasibility).
+std::optional<Eigen::Vector3d> insertion_direction(const relations::RelationSet& relations, const Order& order,
+                                                   std::size_t position);
+
+/// plan.json for a finished run. `source` is the relations file name recorded in the plan.
+nlohmann::json plan_json(const AssemblyProblem& problem, const relations::PartGraph& graph, const TrialOptions& options,
+                         const TrialsResult& result, const std::string& source);
+
+/// pareto.csv: header `order,<objective>...` (the optimised objectives), then one line per
+/// non-dominated available order, part names joined by single spaces.
+std::string pareto_csv(const AssemblyProblem& problem, const TrialsResult& result);
+
+}  // namespace asmplan::sequencing
