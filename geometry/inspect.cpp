@@ -1,5 +1,6 @@
 #include "geometry/inspect.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -67,9 +68,12 @@ nlohmann::json inspect_json(const Assembly& assembly) {
 }
 
 void print_parts_table(const Assembly& assembly, std::ostream& out) {
+  std::size_t name_width = 6;
+  for (const Part& part : assembly.parts) name_width = std::max(name_width, part.name.size() + 2);
+  const int nw = static_cast<int>(name_width);
   out << assembly.source << ": " << assembly.parts.size() << " parts (read in " << assembly.source_unit
       << ", shown in mm)\n";
-  out << std::left << std::setw(4) << "#" << std::setw(24) << "name" << std::setw(10) << "label" << std::setw(5) << "base"
+  out << std::left << std::setw(4) << "#" << std::setw(nw) << "name" << std::setw(10) << "label" << std::setw(5) << "base"
       << std::right << std::setw(10) << "triangles" << std::setw(16) << "volume mm^3" << "  " << std::left
       << std::setw(34) << "centre of mass" << std::setw(34) << "bbox min" << std::setw(34) << "bbox max"
       << "findings\n";
@@ -77,7 +81,7 @@ void print_parts_table(const Assembly& assembly, std::ostream& out) {
     const Part& part = assembly.parts[i];
     std::ostringstream volume;
     volume << std::setprecision(6) << part.mass.volume;
-    out << std::left << std::setw(4) << i << std::setw(24) << part.name << std::setw(10) << to_string(part.label)
+    out << std::left << std::setw(4) << i << std::setw(nw) << part.name << std::setw(10) << to_string(part.label)
         << std::setw(5) << (part.is_base ? "yes" : "") << std::right << std::setw(10) << part.mesh.triangles.size()
         << std::setw(16) << volume.str() << "  " << std::left << std::setw(34) << triple(part.mass.center_of_mass)
         << std::setw(34) << triple(part.bbox.min()) << std::setw(34) << triple(part.bbox.max())

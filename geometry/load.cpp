@@ -31,6 +31,7 @@ struct RawAssembly {
   std::string unit;
   bool unit_given = false;  ///< by the options or a manifest (no `unit` heuristic then)
   std::optional<std::string> base;
+  std::string part_error_hint;  ///< appended to per-part errors
 };
 
 /// A part is flat when volume <= this * bbox diagonal * surface area: thinner than a millionth of
@@ -68,6 +69,8 @@ RawAssembly read_single_file(const std::filesystem::path& file, const LoadOption
   for (const NodeMesh& node : nodes) names.push_back(node.name.empty() ? file.stem().string() : node.name);
   names = unique_names(names);
   for (std::size_t i = 0; i < nodes.size(); ++i) raw.parts.push_back({names[i], std::move(nodes[i].mesh), std::nullopt, file});
+  if (nodes.size() > 1)
+    raw.part_error_hint = " (each object of the file is a part; if together they are one part, list the file in a manifest)";
   return raw;
 }
 
@@ -171,6 +174,16 @@ Part finish_part(RawPart raw, double mm_per_unit, std::vector<Finding>& findings
   return part;
 }
 
+/// finish_part, with `hint` appended to its errors.
+Part finish_part_hinted(RawPart raw, double mm_per_unit, std::vector<Finding>& findings, const std::string& hint) {
+  try {
+    return finish_part(std::move(raw), mm_per_unit, findings);
+  } catch (const MeshError& e) {
+    if (hint.empty()) throw;
+    throw MeshError(std::string(e.what()) + hint);
+  }
+}
+
 void add_unit_finding(Assembly& assembly) {
   Eigen::AlignedBox3d box;
   for (const Part& part : assembly.parts) box.extend(part.bbox);
@@ -196,7 +209,8 @@ Assembly load_assembly(const std::filesystem::path& input, const LoadOptions& op
   assembly.source = input.string();
   assembly.source_unit = raw.unit;
   const double mm_per_unit = *millimetres_per_unit(raw.unit);
-  for (RawPart& part : raw.parts) assembly.parts.push_back(finish_part(std::move(part), mm_per_unit, assembly.findings));
+  for (RawPart& part : raw.parts)
+    assembly.parts.push_back(finish_part_hinted(std::move(part), mm_per_unit, assembly.findings, raw.part_error_hint));
   assembly.parts[choose_base(assembly.parts, raw.base, assembly.findings)].is_base = true;
   if (!raw.unit_given && raw.unit == "mm") add_unit_finding(assembly);
   return assembly;

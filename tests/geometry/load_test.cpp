@@ -258,6 +258,14 @@ TEST(LoadBadInput, FlatPartHasZeroVolume) {
   TempDir dir;
   testing::write_text(dir / "sheet.obj", "o sheet\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n");
   expect_error<MeshError>(dir / "sheet.obj", {"sheet.obj", "part 'sheet'", "zero volume"});
+  // A file whose objects are the faces of one solid: each object alone is a sheet.
+  const Mesh cube = box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1));
+  Mesh top, rest;
+  top.vertices = rest.vertices = cube.vertices;
+  for (std::size_t t = 0; t < cube.triangles.size(); ++t)
+    (triangle_normal_scaled(cube, t).z() > 0.5 ? top : rest).triangles.push_back(cube.triangles[t]);
+  testing::write_obj(dir / "faces.obj", {{"lid", top}, {"cup", rest}});
+  expect_error<MeshError>(dir / "faces.obj", {"part 'lid'", "zero volume", "list the file in a manifest"});
 }
 
 TEST(LoadBadInput, UnknownUnitOption) {
