@@ -38,7 +38,8 @@ namespace asmplan::geometry {
 
 /** A ray segment origin + t * direction for t in [t_near, t_far]. `direction` need not be
  *  unit: t is measured in multiples of its length. @pre origin finite, direction finite and
- *  non-zero, 0 <= t_near <= t_far (t_far may be +inf); violations throw std::invalid_argument. */
+ *  non-zero, 0 <= t_near <= t_far, t_near finite (t_far may be +inf); violations throw
+ *  std::invalid_argument. */
 struct Ray {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
@@ -99,7 +100,7 @@ class RayScene {
   void any_hits(std::span<const Ray> rays, std::span<std::uint8_t> out) const;
 
   /** The nearest point of any mesh to p, if within max_distance (inclusive), else not found().
-   *  The distance is exact in double (not limited by float accuracy). @pre p finite,
+   *  The distance is computed in double (not limited by float accuracy). @pre p finite,
    *  max_distance >= 0. */
   [[nodiscard]] ClosestPoint closest_point(
       const Eigen::Vector3d& p, double max_distance = std::numeric_limits<double>::infinity()) const;
