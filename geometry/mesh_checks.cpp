@@ -148,17 +148,56 @@ std::optional<double> position_on_segment(const Eigen::Vector3d& a, const Eigen:
   return s;
 }
 
+/// Boundary vertices hashed into cubes of the mean boundary edge length, for "which vertices lie
+/// near this edge" without testing every vertex against every edge.
+class BoundaryGrid {
+ public:
+  BoundaryGrid(const Mesh& mesh, std::vector<int> vertices, double cell) : mesh_(mesh), vertices_(std::move(vertices)), cell_(cell) {
+    for (int v : vertices_) cells_[cell_of(mesh_.vertices[static_cast<std::size_t>(v)], cell_)].push_back(v);
+  }
+  /// Calls visit(v) for every vertex in a cell the box touches (or for all, when that is fewer).
+  template <typename Visit>
+  void for_each_near(const Eigen::AlignedBox3d& box, Visit visit) const {
+    const Cell lo = cell_of(box.min(), cell_), hi = cell_of(box.max(), cell_);
+    double cells = 1.0;
+    for (std::size_t i = 0; i < 3; ++i) cells *= static_cast<double>(hi[i] - lo[i] + 1);
+    if (cells > static_cast<double>(vertices_.size())) {
+      for (int v : vertices_) visit(v);
+      return;
+    }
+    for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+      for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
+          const auto it = cells_.find({x, y, z});
+          if (it == cells_.end()) continue;
+          for (int v : it->second) visit(v);
+        }
+  }
+
+ private:
+  const Mesh& mesh_;
+  std::vector<int> vertices_;
+  double cell_;
+  std::unordered_map<Cell, std::vector<int>, CellHash> cells_;
+};
+
 /// One round of split_t_junctions; returns the vertices inserted.
 std::size_t split_t_junctions_once(Mesh& mesh, double tolerance) {
   const auto edges = edge_triangles(mesh);
   std::vector<int> boundary_vertices;
+  double boundary_length = 0.0;
+  std::size_t boundary_edges = 0;
   for (const auto& [edge, triangles] : edges)
     if (triangles.size() == 1) {
       boundary_vertices.push_back(edge.first);
       boundary_vertices.push_back(edge.second);
+      boundary_length += (mesh.vertices[static_cast<std::size_t>(edge.first)] - mesh.vertices[static_cast<std::size_t>(edge.second)]).norm();
+      ++boundary_edges;
     }
+  if (boundary_edges == 0) return 0;
   std::sort(boundary_vertices.begin(), boundary_vertices.end());
   boundary_vertices.erase(std::unique(boundary_vertices.begin(), boundary_vertices.end()), boundary_vertices.end());
+  const BoundaryGrid grid(mesh, boundary_vertices, std::max(boundary_length / static_cast<double>(boundary_edges), tolerance));
   std::size_t inserted = 0;
   std::vector<bool> split(mesh.triangles.size(), false);
   std::vector<std::array<int, 3>> added;
@@ -171,14 +210,12 @@ std::size_t split_t_junctions_once(Mesh& mesh, double tolerance) {
     int apex = -1;
     for (int c : tri)
       if (c != edge.first && c != edge.second) apex = c;
-    Eigen::AlignedBox3d box(a.cwiseMin(b), a.cwiseMax(b));
-    box.extend(box.min() - Eigen::Vector3d::Constant(tolerance)).extend(box.max() + Eigen::Vector3d::Constant(tolerance));
+    const Eigen::AlignedBox3d box(a.cwiseMin(b) - Eigen::Vector3d::Constant(tolerance), a.cwiseMax(b) + Eigen::Vector3d::Constant(tolerance));
     std::vector<std::pair<double, int>> on_edge;
-    for (int v : boundary_vertices) {
-      const Eigen::Vector3d& p = mesh.vertices[static_cast<std::size_t>(v)];
-      if (v == apex || !box.contains(p)) continue;
-      if (const auto s = position_on_segment(a, b, p, tolerance)) on_edge.emplace_back(*s, v);
-    }
+    grid.for_each_near(box, [&](int v) {
+      if (v == apex) return;
+      if (const auto s = position_on_segment(a, b, mesh.vertices[static_cast<std::size_t>(v)], tolerance)) on_edge.emplace_back(*s, v);
+    });
     if (on_edge.empty()) continue;
     std::sort(on_edge.begin(), on_edge.end());
     // Walk the edge in the triangle's own direction so the fan keeps its winding.

@@ -30,8 +30,9 @@ std::size_t drop_duplicate_triangles(Mesh& mesh);
  * Closes T-junctions: a boundary edge (a, b) with boundary vertices lying on it (within `tolerance`
  * of the open segment) is the long side of a crack between a coarse and a finer tessellation of the
  * same surface (common in CAD exports made of several patches); its triangle is split into a fan
- * through those vertices so the edges match. Repeats until nothing changes. Cost O(boundary edges x
- * boundary vertices) per round; a closed mesh costs one edge count.
+ * through those vertices so the edges match. Repeats until nothing changes. Boundary vertices are
+ * hashed in cubes of the mean boundary edge length, so a round costs about O(boundary edges) on
+ * ordinary meshes (never more than boundary edges x boundary vertices); a closed mesh costs one edge count.
  * @return the number of vertices inserted into edges.
  */
 std::size_t split_t_junctions(Mesh& mesh, double tolerance);

@@ -167,6 +167,25 @@ TEST(CleanMesh, SoupWithDuplicatesAndSlivers) {
   EXPECT_EQ(m.triangles.size(), 12u);
 }
 
+TEST(CleanMesh, SoupThatDoesNotWeldStaysOpenWithoutStitching) {
+  // Every triangle of a fine sphere shrunk towards its centroid: ~70k boundary edges, no T-junction
+  // (the grid keeps this linear; a quadratic search would take minutes).
+  const Mesh round = soup(sphere(Eigen::Vector3d(0, 0, 0), 10.0, 80, 150));
+  Mesh shrunk = round;
+  for (std::size_t t = 0; t < shrunk.triangles.size(); ++t) {
+    const Eigen::Vector3d centroid = (round.corner(t, 0) + round.corner(t, 1) + round.corner(t, 2)) / 3.0;
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Vector3d& v = shrunk.vertices[static_cast<std::size_t>(shrunk.triangles[t][static_cast<std::size_t>(c)])];
+      v = centroid + 0.9 * (v - centroid);
+    }
+  }
+  std::vector<Finding> findings;
+  clean_mesh(shrunk, "p", findings);
+  EXPECT_TRUE(has_kind(findings, "open"));
+  EXPECT_FALSE(has_kind(findings, "t_junctions"));
+  EXPECT_EQ(edge_report(shrunk).boundary_edges, 3 * shrunk.triangles.size());
+}
+
 TEST(CleanMesh, CleanBoxHasNoFindings) {
   Mesh m = cylinder(3.0, 0.0, 5.0, 40);
   std::vector<Finding> findings;
