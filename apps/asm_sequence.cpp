@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -34,6 +35,15 @@ Feasibility parse_feasibility(const std::string& text) {
   if (text == "strict") return Feasibility::strict;
   if (text == "pairwise") return Feasibility::pairwise;
   throw InputError("--feasibility: unknown mode \"" + text + "\", expected strict or pairwise");
+}
+
+/// Fails before a long run rather than after it when an output cannot be written.
+void check_writable(const std::string& path) {
+  if (path.empty()) return;
+  const std::filesystem::path dir = std::filesystem::path(path).has_parent_path() ? std::filesystem::path(path).parent_path() : ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError("cannot write " + path + ": directory " + dir.string() + " does not exist");
 }
 
 void print_progress(std::size_t done, std::size_t total, std::size_t available) {
@@ -69,6 +79,8 @@ int run(int argc, char** argv) {
   if (options.population < 4) throw InputError("--population must be at least 4, got " + std::to_string(options.population));
   if (threads_given && threads == 0) throw InputError("--threads must be at least 1");
   options.threads = threads;
+  check_writable(output);
+  check_writable(pareto);
   ProblemOptions problem_options;
   problem_options.feasibility = parse_feasibility(feasibility);
   problem_options.objectives = parse_objectives(objectives);

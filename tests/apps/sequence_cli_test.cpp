@@ -1,0 +1,209 @@
+// End-to-end checks of `asm-sequence` (the built binary): outputs, determinism across --threads,
+// exit codes and one-line messages for bad input and impossible options, no half-written files.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const fs::path kBinary = fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-sequence";
+/// The 14-part fixture, quoted for the shell (built with +=: GCC 12 -Wrestrict false positive on
+/// "'" + std::string at -O3).
+std::string chainsaw_like() {
+  std::string quoted = "'";
+  quoted += ASMPLAN_SOURCE_DIR "/tests/data/chainsaw_like_relations.json";
+  quoted += "'";
+  return quoted;
+}
+
+/// Three parts, hand-written with only the needed fields; the screw can only follow the pin.
+const char* const kMinimal = R"({
+  "parts": [
+    {"name": "base", "label": "plate", "base": true, "centroid": [0, 0, 0]},
+    {"name": "pin", "label": "graspable", "centroid": [0, 0, 10]},
+    {"name": "screw", "label": "screw", "centroid": [5, 0, 10]}],
+  "matrices": {
+    "contact": [[0, 1, 0], [1, 0, 1], [0, 1, 0]],
+    "free": [[0, 1, 1], [1, 0, 1], [1, 0, 0]],
+    "doc": [[0, 8, 0], [8, 0, 10], [0, 10, 0]]}})";
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+class SequenceCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static int counter = 0;
+    root_ = fs::temp_directory_path() / ("asmplan-seq-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "work");
+    fs::create_directories(root_ / "capture");
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  fs::path input(const std::string& name, const std::string& content) const {
+    std::ofstream(root_ / "work" / name, std::ios::binary) << content;
+    return root_ / "work" / name;
+  }
+  static std::string slurp(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  /// Runs the binary inside the work folder, so a stray output file would show up there.
+  Result run(const std::string& arguments) const {
+    const std::string command = "cd '" + (root_ / "work").string() + "' && '" + kBinary.string() + "' " + arguments +
+                                " > '" + (root_ / "capture" / "out").string() + "' 2> '" +
+                                (root_ / "capture" / "err").string() + "'";
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(root_ / "capture" / "out"), slurp(root_ / "capture" / "err")};
+  }
+  /// Files in the work folder other than the inputs written by the test.
+  std::size_t work_files() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(root_ / "work"), fs::directory_iterator()));
+  }
+  /// A failing run: exit 2, nothing on stdout, one line on stderr naming the problem.
+  void expect_error(const std::string& arguments, const std::string& message) const {
+    const Result r = run(arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << arguments;
+    EXPECT_THAT(r.err, StartsWith("asm-sequence: error: ")) << arguments;
+    EXPECT_THAT(r.err, HasSubstr(message)) << arguments;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << arguments << "\n" << r.err;
+  }
+
+  fs::path root_;
+};
+
+TEST_F(SequenceCli, WritesPlanAndParetoFront) {
+  const Result r = run(chainsaw_like() + " -o plan.json --pareto pareto.csv --trials 20 --generations 60");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_THAT(r.err, HasSubstr("asm-sequence: 20/20 trials, 100.0 % available\n"));
+  const auto plan = nlohmann::json::parse(slurp(root_ / "work" / "plan.json"));
+  EXPECT_EQ(plan["format"], "asmplan.plan");
+  EXPECT_EQ(plan["version"], 1);
+  EXPECT_TRUE(plan["available"].get<bool>());
+  EXPECT_EQ(plan["order"].size(), 14U);
+  EXPECT_EQ(plan["order"][0], "body");
+  EXPECT_EQ(plan["labels"][0], "graspable");
+  EXPECT_EQ(plan["trials"], 20);
+  EXPECT_EQ(plan["generations"], 60);
+  EXPECT_EQ(plan["population"], 92);
+  EXPECT_EQ(plan["algorithm"], "nsga3");
+  EXPECT_EQ(plan["init"], "ccgi");
+  EXPECT_EQ(plan["feasibility"], "strict");
+  EXPECT_EQ(plan["available_rate"], 1.0);
+  EXPECT_TRUE(plan["objectives"]["uncertainty"].is_null());
+  EXPECT_GT(plan["objectives"]["efficiency"].get<double>(), 0.0);
+  EXPECT_TRUE(plan["statistics"]["difficulty"].contains("std"));
+  ASSERT_EQ(plan["steps"].size(), 14U);
+  EXPECT_EQ(plan["steps"][1]["insertion"].size(), 3U);
+  const std::string csv = slurp(root_ / "work" / "pareto.csv");
+  EXPECT_THAT(csv, StartsWith("order,difficulty,efficiency\nbody "));
+  EXPECT_EQ(work_files(), 2U);  // no temporary files left
+}
+
+TEST_F(SequenceCli, PlanGoesToStandardOutputWithoutOutputOption) {
+  input("minimal.json", kMinimal);
+  const Result r = run("minimal.json --trials 2 --generations 5 --population 4 --objectives e");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plan = nlohmann::json::parse(r.out);
+  EXPECT_EQ(plan["order"], nlohmann::json::parse(R"(["base", "pin", "screw"])"));
+  EXPECT_EQ(plan["optimised"], nlohmann::json::parse(R"(["efficiency"])"));
+  EXPECT_EQ(plan["feasibility"], "pairwise");  // no removal masks
+  EXPECT_THAT(r.err, HasSubstr("asm-sequence: warning: the relations have no removal masks"));
+  EXPECT_TRUE(plan["steps"][1]["insertion"].is_null());
+}
+
+TEST_F(SequenceCli, OutputDoesNotDependOnThreads) {
+  for (const std::string algorithm : {"nsga3", "mopso"}) {
+    const std::string common = chainsaw_like() + " --trials 16 --generations 40 --seed 7 --algorithm " + algorithm;
+    ASSERT_EQ(run(common + " --threads 1 -o one.json --pareto one.csv").exit_code, 0);
+    ASSERT_EQ(run(common + " --threads 2 -o two.json --pareto two.csv").exit_code, 0);
+    EXPECT_EQ(slurp(root_ / "work" / "one.json"), slurp(root_ / "work" / "two.json")) << algorithm;
+    EXPECT_EQ(slurp(root_ / "work" / "one.csv"), slurp(root_ / "work" / "two.csv")) << algorithm;
+  }
+  // A different seed gives another run (the statistics differ).
+  ASSERT_EQ(run(chainsaw_like() + " --trials 16 --generations 40 --seed 8 -o other.json").exit_code, 0);
+  EXPECT_NE(slurp(root_ / "work" / "other.json"), slurp(root_ / "work" / "one.json"));
+}
+
+TEST_F(SequenceCli, ProductWithoutAvailableOrderIsReportedNotAnError) {
+  std::string isolated = kMinimal;
+  isolated.replace(isolated.find("[[0, 1, 0], [1, 0, 1], [0, 1, 0]]"), 33, "[[0, 1, 0], [1, 0, 0], [0, 0, 0]]");
+  input("isolated.json", isolated);
+  const Result r = run("isolated.json --trials 3 --generations 5 -o plan.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plan = nlohmann::json::parse(slurp(root_ / "work" / "plan.json"));
+  EXPECT_FALSE(plan["available"].get<bool>());
+  EXPECT_EQ(plan["available_rate"], 0.0);
+  EXPECT_EQ(plan["available_order_exists"], false);
+  ASSERT_EQ(plan["culprits"].size(), 1U);
+  EXPECT_EQ(plan["culprits"][0]["part"], "screw");
+  EXPECT_THAT(r.err, HasSubstr("3/3 trials, 0.0 % available"));
+}
+
+TEST_F(SequenceCli, BadInputExitsTwoWithOneLine) {
+  input("minimal.json", kMinimal);
+  expect_error("missing.json", "missing.json: cannot open file");
+  input("broken.json", "{\"parts\": [");
+  expect_error("broken.json", "broken.json: malformed JSON: parse error at line 1, column 12");
+  input("plan.json", R"({"format": "asmplan.plan", "version": 1})");
+  expect_error("plan.json", "plan.json: format is \"asmplan.plan\", expected \"asmplan.relations\"");
+  std::string two_bases = kMinimal;
+  two_bases.replace(two_bases.find("\"label\": \"graspable\""), 20, "\"label\": \"graspable\", \"base\": true");
+  input("bases.json", two_bases);
+  expect_error("bases.json", "bases.json: parts has 2 base parts, expected exactly one");
+  std::string short_doc = kMinimal;
+  short_doc.replace(short_doc.find("[[0, 8, 0], [8, 0, 10], [0, 10, 0]]"), 35, "[[0, 8, 0], [8, 0, 10]]");
+  input("short.json", short_doc);
+  expect_error("short.json", "short.json: matrices.doc has 2 rows, expected 3 (one per part)");
+  EXPECT_EQ(work_files(), 5U);  // the inputs only
+}
+
+TEST_F(SequenceCli, ImpossibleOptionsExitTwoWithOneLine) {
+  input("minimal.json", kMinimal);
+  expect_error("minimal.json --trials 0", "--trials must be at least 1");
+  expect_error("minimal.json --population 3", "--population must be at least 4, got 3");
+  expect_error("minimal.json --algorithm cmaes", "--algorithm: unknown algorithm \"cmaes\"");
+  expect_error("minimal.json --init greedy", "--init: unknown initialisation \"greedy\"");
+  expect_error("minimal.json --feasibility loose", "--feasibility: unknown mode \"loose\"");
+  expect_error("minimal.json --objectives d,u", "objective u (uncertainty) needs motion.uncertainty");
+  expect_error("minimal.json --objectives ''", "--objectives: the list is empty");
+  expect_error("minimal.json --objectives d,x", "--objectives: unknown objective \"x\"");
+  expect_error("minimal.json --threads 0", "--threads must be at least 1");
+  expect_error("minimal.json --trials many", "--trials");
+  expect_error("", "relations is required");
+  EXPECT_EQ(work_files(), 1U);
+}
+
+TEST_F(SequenceCli, FailedWriteLeavesNoFile) {
+  input("minimal.json", kMinimal);
+  expect_error("minimal.json --trials 1 --generations 2 -o nowhere/plan.json", "nowhere");
+  EXPECT_FALSE(fs::exists(root_ / "work" / "nowhere"));
+  // An existing plan is kept whole when a later run fails before writing.
+  ASSERT_EQ(run("minimal.json --trials 1 --generations 2 -o plan.json").exit_code, 0);
+  const std::string before = slurp(root_ / "work" / "plan.json");
+  expect_error("minimal.json --trials 0 -o plan.json", "--trials");
+  EXPECT_EQ(slurp(root_ / "work" / "plan.json"), before);
+  EXPECT_EQ(work_files(), 2U);
+}
+
+}  // namespace
