@@ -35,9 +35,12 @@ const Fronts& NonDominatedSorter::sort(std::span<const Evaluation* const> popula
   // Lexicographic order by (violation, f_1, ..., f_M): if a constrained-dominates b, a comes first.
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), std::size_t{0});
-  std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+  // Index order breaks ties, as a stable sort would, without the stable sort's buffer allocation.
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
     if (violation_[a] != violation_[b]) return violation_[a] < violation_[b];
-    return std::lexicographical_compare(row(a), row(a) + m, row(b), row(b) + m);
+    for (std::size_t i = 0; i < m; ++i)
+      if (row(a)[i] != row(b)[i]) return row(a)[i] < row(b)[i];
+    return a < b;
   });
   // t constrained-dominates s, given that t comes before s in that order.
   const auto dominates = [&](std::size_t t, std::size_t s) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 namespace asmplan::sequencing {
@@ -161,28 +162,65 @@ ReferenceLines::ReferenceLines(const std::vector<std::vector<double>>& direction
     if (!(norm > 0.0)) throw std::invalid_argument("reference directions: a zero direction");
     for (const double wi : w) unit_.push_back(wi / norm);
   }
+  if (objectives_ == 2) {
+    by_angle_.resize(size_);
+    std::iota(by_angle_.begin(), by_angle_.end(), std::size_t{0});
+    std::stable_sort(by_angle_.begin(), by_angle_.end(), [&](std::size_t a, std::size_t b) {
+      return std::atan2(unit_[2 * a + 1], unit_[2 * a]) < std::atan2(unit_[2 * b + 1], unit_[2 * b]);
+    });
+  }
 }
 
-std::pair<std::size_t, double> ReferenceLines::nearest(std::span<const double> point) const {
-  // The squared distance to line u is |p|^2 - (p.u)^2 and p.u >= 0 (normalised points and directions
-  // are non-negative), so the nearest line has the largest p.u: one dot product per line.
-  const std::size_t m = objectives_;
+namespace {
+
+double dot(const double* a, std::span<const double> b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < b.size(); ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+}  // namespace
+
+// The squared distance to line u is |p|^2 - (p.u)^2 and p.u >= 0 (normalised points and directions
+// are non-negative), so the nearest line has the largest p.u (ties: the first line).
+std::size_t ReferenceLines::nearest_by_scan(std::span<const double> point) const {
   std::size_t best = 0;
   double best_along = -std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < size_; ++j) {
-    const double* u = unit_.data() + j * m;
-    double along = 0.0;
-    for (std::size_t i = 0; i < m; ++i) along += point[i] * u[i];
+    const double along = dot(unit_.data() + j * objectives_, point);
     if (along > best_along) {
       best_along = along;
       best = j;
     }
   }
-  // The distance itself from the foot of the perpendicular, which does not cancel near the line.
-  const double* u = unit_.data() + best * m;
+  return best;
+}
+
+// In two objectives p.u falls off on both sides of the point's angle, so the nearest line is one of
+// the two lines enclosing that angle, found by bisection on the sign of the cross product.
+std::size_t ReferenceLines::nearest_by_angle(std::span<const double> point) const {
+  const auto before = [&](std::size_t line) {  // the line's angle is below the point's
+    const double* u = unit_.data() + 2 * line;
+    return u[0] * point[1] - u[1] * point[0] > 0.0;
+  };
+  const auto after = std::partition_point(by_angle_.begin(), by_angle_.end(), before);
+  std::size_t best = after == by_angle_.end() ? by_angle_.back() : *after;
+  if (after != by_angle_.begin()) {
+    const std::size_t below = *(after - 1);
+    const double a = dot(unit_.data() + 2 * below, point), b = dot(unit_.data() + 2 * best, point);
+    if (a > b || (a == b && below < best)) best = below;
+  }
+  return best;
+}
+
+std::pair<std::size_t, double> ReferenceLines::nearest(std::span<const double> point) const {
+  const std::size_t best = objectives_ == 2 ? nearest_by_angle(point) : nearest_by_scan(point);
+  // The distance from the foot of the perpendicular, which does not cancel near the line.
+  const double* u = unit_.data() + best * objectives_;
+  const double along = dot(u, point);
   double squared = 0.0;
-  for (std::size_t i = 0; i < m; ++i) {
-    const double d = point[i] - best_along * u[i];
+  for (std::size_t i = 0; i < objectives_; ++i) {
+    const double d = point[i] - along * u[i];
     squared += d * d;
   }
   return {best, std::sqrt(squared)};

@@ -73,8 +73,12 @@ class ReferenceLines {
   std::pair<std::size_t, double> nearest(std::span<const double> point) const;
 
  private:
+  std::size_t nearest_by_scan(std::span<const double> point) const;
+  std::size_t nearest_by_angle(std::span<const double> point) const;
+
   std::size_t size_ = 0, objectives_ = 0;
-  std::vector<double> unit_;  // size_ x objectives_, row-major
+  std::vector<double> unit_;            // size_ x objectives_, row-major
+  std::vector<std::size_t> by_angle_;   // two objectives: lines ordered by angle from the first axis
 };
 
 /// Niche-preserving operation (Deb & Jain 2014 Alg. 4), keeping its buffers between calls.

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "sequencing/nsga3_selection.hpp"
@@ -129,6 +131,43 @@ TEST(MoeaAssociation, NearestLineByPerpendicularDistance) {
   const auto [axis, off] = lines.nearest(std::vector{0.9, 0.3});
   EXPECT_EQ(axis, 0u);
   EXPECT_NEAR(off, 0.3, 1e-12);
+}
+
+/// Index of the line with the smallest perpendicular distance, by brute force.
+std::size_t nearest_by_definition(const std::vector<std::vector<double>>& directions, const std::vector<double>& p) {
+  std::size_t best = 0;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < directions.size(); ++j) {
+    const auto& w = directions[j];
+    double ww = 0.0, pw = 0.0, pp = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ww += w[i] * w[i];
+      pw += p[i] * w[i];
+      pp += p[i] * p[i];
+    }
+    const double distance = pp - pw * pw / ww;
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = j;
+    }
+  }
+  return best;
+}
+
+TEST(MoeaAssociation, MatchesBruteForceInTwoAndThreeObjectives) {
+  // Two objectives take a bisection by angle, more a scan; both must find the nearest line.
+  Rng rng(13);
+  std::uniform_real_distribution<double> u(0.0, 2.0);
+  for (const auto& [m, p] : {std::pair<std::size_t, std::size_t>{2, 91}, {2, 5}, {3, 12}}) {
+    const auto directions = reference_directions(m, p);
+    const ReferenceLines lines(directions);
+    for (int i = 0; i < 2000; ++i) {
+      std::vector<double> point(m);
+      for (double& x : point) x = u(rng);
+      if (i % 10 == 0) point[i % m] = 0.0;  // on a boundary of the orthant
+      ASSERT_EQ(lines.nearest(point).first, nearest_by_definition(directions, point)) << m << " objectives";
+    }
+  }
 }
 
 TEST(MoeaNiching, PicksTheUnderRepresentedDirection) {

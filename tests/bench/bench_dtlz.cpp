@@ -1,0 +1,104 @@
+// NSGA-III on DTLZ1-4 with 3 objectives against Deb & Jain 2014 (IEEE TEVC 18(4)), Table III:
+// 91 reference directions (p = 12), population 92, SBX eta_c = 30 / polynomial mutation eta_m = 20,
+// generations 400 / 250 / 1000 / 600, IGD against the Pareto-front point each direction targets,
+// median over 20 runs (run r seeded with r, the runs in parallel with oneTBB). Fails (exit 1) if a
+// median is more than twice the paper's. Results: docs/performance.md (moea).
+#include <benchmark/benchmark.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sequencing/dtlz.hpp"
+#include "sequencing/evolution.hpp"
+#include "sequencing/igd.hpp"
+#include "sequencing/real_operators.hpp"
+#include "sequencing/reference_directions.hpp"
+
+namespace {
+
+using namespace asmplan::sequencing;
+
+struct Case {
+  int number;
+  std::size_t generations;
+  double paper_median;  // Deb & Jain 2014 Table III, M = 3
+};
+constexpr std::array<Case, 4> cases{{{1, 400, 1.308e-3}, {2, 250, 1.357e-3}, {3, 1000, 4.007e-3}, {4, 600, 5.970e-4}}};
+constexpr int runs = 20;
+constexpr std::size_t objectives = 3, divisions = 12, population = 92;
+constexpr double allowed_ratio = 2.0;
+
+struct Result {
+  double best = 0, median = 0, worst = 0, seconds_per_run = 0;
+};
+std::map<int, Result> results;
+
+double run_once(const Case& c, int run) {
+  const DtlzProblem problem(c.number, objectives);
+  const RealVariation variation(0.0, 1.0);
+  EvolutionOptions options;
+  options.population = population;
+  options.generations = c.generations;
+  options.divisions = divisions;
+  Rng rng(static_cast<Rng::result_type>(run));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<double>> initial(population, std::vector<double>(problem.dimension()));
+  for (auto& x : initial)
+    for (double& xi : x) xi = unit(rng);
+  const auto final_population = nsga3<std::vector<double>>(problem, variation, std::move(initial), options, rng);
+  return igd(problem.pareto_targets(reference_directions(objectives, divisions)), pareto_objectives(final_population));
+}
+
+Result run_case(const Case& c) {
+  std::vector<double> igds(runs);
+  const auto start = std::chrono::steady_clock::now();
+  tbb::parallel_for(0, runs, [&](int run) { igds[static_cast<std::size_t>(run)] = run_once(c, run); });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::sort(igds.begin(), igds.end());
+  return {igds.front(), 0.5 * (igds[runs / 2 - 1] + igds[runs / 2]), igds.back(), seconds / runs};
+}
+
+void BM_Nsga3Dtlz(benchmark::State& state) {
+  const Case& c = cases[static_cast<std::size_t>(state.range(0))];
+  Result result;
+  for (auto _ : state) result = run_case(c);
+  results[c.number] = result;
+  state.SetLabel("DTLZ" + std::to_string(c.number) + " M=3 gen=" + std::to_string(c.generations));
+  state.counters["igd_best"] = result.best;
+  state.counters["igd_median"] = result.median;
+  state.counters["igd_worst"] = result.worst;
+  state.counters["paper_median"] = c.paper_median;
+  state.counters["ratio_to_paper"] = result.median / c.paper_median;
+  state.counters["ms_per_generation"] = 1e3 * result.seconds_per_run / static_cast<double>(c.generations);
+}
+BENCHMARK(BM_Nsga3Dtlz)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+
+  std::printf("\nNSGA-III, IGD over %d runs (Deb & Jain 2014 Table III, M = 3, 91 directions, N = 92)\n", runs);
+  std::printf("%-7s %6s %11s %11s %11s %11s %7s\n", "problem", "gen", "best", "median", "worst", "paper med.", "ratio");
+  bool within = true;
+  for (const Case& c : cases) {
+    const auto found = results.find(c.number);
+    if (found == results.end()) continue;
+    const Result& r = found->second;
+    const double ratio = r.median / c.paper_median;
+    within = within && ratio <= allowed_ratio;
+    std::printf("DTLZ%-3d %6zu %11.3e %11.3e %11.3e %11.3e %7.2f\n", c.number, c.generations, r.best, r.median, r.worst,
+                c.paper_median, ratio);
+  }
+  if (!within) std::fprintf(stderr, "bench_dtlz: a median IGD is more than %.0fx Deb & Jain's\n", allowed_ratio);
+  return within ? 0 : 1;
+}
