@@ -157,7 +157,10 @@ ReferenceLines::ReferenceLines(const std::vector<std::vector<double>>& direction
   for (const auto& w : directions) {
     if (w.size() != objectives_) throw std::invalid_argument("reference directions: rows of different lengths");
     double norm = 0.0;
-    for (const double wi : w) norm += wi * wi;
+    for (const double wi : w) {
+      if (wi < 0.0) throw std::invalid_argument("reference directions: a negative component");
+      norm += wi * wi;
+    }
     norm = std::sqrt(norm);
     if (!(norm > 0.0)) throw std::invalid_argument("reference directions: a zero direction");
     for (const double wi : w) unit_.push_back(wi / norm);

@@ -63,7 +63,8 @@ class Nsga3Normaliser {
   std::vector<std::vector<double>> translated_extremes_;
 };
 
-/// The reference lines from the origin through the reference directions (stored as unit vectors).
+/// The reference lines from the origin through the reference directions (non-negative, not all
+/// zero; stored as unit vectors).
 class ReferenceLines {
  public:
   explicit ReferenceLines(const std::vector<std::vector<double>>& directions);

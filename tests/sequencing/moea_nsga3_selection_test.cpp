@@ -133,6 +133,12 @@ TEST(MoeaAssociation, NearestLineByPerpendicularDistance) {
   EXPECT_NEAR(off, 0.3, 1e-12);
 }
 
+TEST(MoeaAssociation, RejectsDirectionsOutsideTheOrthant) {
+  EXPECT_THROW(ReferenceLines({{1.0, -0.5}}), std::invalid_argument);
+  EXPECT_THROW(ReferenceLines({{0.0, 0.0}}), std::invalid_argument);
+  EXPECT_THROW(ReferenceLines({{1.0, 0.0}, {1.0}}), std::invalid_argument);
+}
+
 /// Index of the line with the smallest perpendicular distance, by brute force.
 std::size_t nearest_by_definition(const std::vector<std::vector<double>>& directions, const std::vector<double>& p) {
   std::size_t best = 0;
