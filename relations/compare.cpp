@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <system_error>
 #include <sstream>
 
 namespace asmplan::relations {
@@ -52,7 +53,35 @@ std::string padded(const std::string& text, std::size_t width) {
   return text.size() >= width ? text + " " : text + std::string(width - text.size(), ' ');
 }
 
+bool holds_manifest(const std::filesystem::path& dir) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(dir / "assembly.json", ec);
+}
+
 }  // namespace
+
+std::vector<NamedInput> expand_inputs(const std::vector<std::string>& paths) {
+  std::vector<NamedInput> out;
+  for (const std::string& given : paths) {
+    const std::filesystem::path path(given);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(path, ec)) {
+      out.push_back({given, path});
+      continue;
+    }
+    if (holds_manifest(path)) {
+      out.push_back({given, path / "assembly.json"});
+      continue;
+    }
+    std::vector<std::filesystem::path> assemblies;
+    for (const auto& entry : std::filesystem::directory_iterator(path, ec))
+      if (entry.is_directory(ec) && holds_manifest(entry.path())) assemblies.push_back(entry.path());
+    std::sort(assemblies.begin(), assemblies.end());
+    if (assemblies.empty()) out.push_back({given, path});
+    for (const auto& dir : assemblies) out.push_back({(path / dir.filename()).string(), dir / "assembly.json"});
+  }
+  return out;
+}
 
 std::string free_motion_names(const std::array<bool, 12>& free_motion) {
   std::string out;
@@ -120,6 +149,42 @@ void print_comparison(const Comparison& comparison, std::ostream& out) {
   };
   for (const auto& s : comparison.categories) line(to_string(s.category), s);
   line("all", comparison.total);
+}
+
+void print_relations(const RelationSet& rs, std::ostream& out) {
+  std::size_t pairs = 0, w_part = 10;
+  for (const auto& p : rs.parts) w_part = std::max(w_part, p.name.size() + 1);
+  for (const auto& c : rs.contacts) pairs += c.reference < c.moving ? 1 : 0;
+  out << rs.parts.size() << (rs.parts.size() == 1 ? " part, " : " parts, ") << pairs
+      << (pairs == 1 ? " contacting pair" : " contacting pairs") << ", tolerance " << fixed(rs.tolerance, 4) << ' '
+      << rs.unit << ", doc by " << (rs.method == DocMethod::table ? "table" : "kinematic") << ", " << rs.frame
+      << " frames\n";
+  const auto name = [&](int i) { return rs.parts[static_cast<std::size_t>(i)].name; };
+  const auto removable = [&](int i, int k) { return rs.free.size() != 0 && rs.free(i, k) != 0 ? "yes" : "no"; };
+  if (pairs > 0) {
+    out << "\n" << padded("reference", w_part) << padded("moving", w_part) << padded("category", 13)
+        << "table kin.  area " << rs.unit << "^2  removable(moving/reference)\n";
+    for (const auto& c : rs.contacts) {
+      if (c.reference >= c.moving) continue;
+      out << padded(name(c.reference), w_part) << padded(name(c.moving), w_part) << padded(to_string(c.category), 13)
+          << padded(std::to_string(c.doc_table), 6) << padded(std::to_string(c.doc_kinematic), 6)
+          << padded(fixed(c.area, 2), 13) << removable(c.reference, c.moving) << '/'
+          << removable(c.moving, c.reference) << "\n";
+    }
+  }
+  std::vector<std::string> blocked;
+  for (int i = 0; i < rs.size(); ++i)
+    for (int k = 0; k < rs.size(); ++k)
+      if (i != k && rs.free.size() != 0 && rs.free(i, k) == 0) blocked.push_back(name(k) + " from " + name(i));
+  if (!blocked.empty()) {
+    out << "\nX^cf = 0 (no straight way out):";
+    for (const auto& b : blocked) out << "\n  " << b;
+    out << "\n";
+  }
+  if (!rs.findings.empty()) {
+    out << "\nfindings:\n";
+    for (const auto& f : rs.findings) out << "  " << f.kind << ": " << f.message << "\n";
+  }
 }
 
 std::string comparison_csv(const Comparison& comparison) {

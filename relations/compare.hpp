@@ -1,8 +1,9 @@
 #pragma once
-/// `asm-relations --compare`: the two degree-of-constraint methods side by side (SPEC 3.2: comparing
-/// them is a research use of the tool), per contacting pair and summarised per category, over one
-/// or several assemblies.
+/// What asm-relations prints: `--compare`, the two degree-of-constraint methods side by side
+/// (SPEC 3.2: comparing them is a research use of the tool), per contacting pair and summarised per
+/// category, over one or several assemblies; and the summary of one analysis.
 #include <array>
+#include <filesystem>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -43,6 +44,22 @@ struct NamedRelations {
   RelationSet relations;
 };
 
+/// One input of a run: the name it is reported under and what load_assembly reads.
+struct NamedInput {
+  std::string name;
+  std::filesystem::path path;
+};
+
+/**
+ * The inputs of a run, in order. A path is one input named as given, except a directory:
+ *  - holding `assembly.json`: that manifest;
+ *  - else with subdirectories holding `assembly.json` (a directory of assemblies, --compare's
+ *    research use): one input per such subdirectory in name order, named `<dir>/<subdirectory>`;
+ *  - else: the directory itself (one part per mesh file, load_assembly).
+ * Nothing is read beyond the directory listings; missing paths are left for the loader to report.
+ */
+std::vector<NamedInput> expand_inputs(const std::vector<std::string>& paths);
+
 /// Rows for every contact with reference < moving (contact lists hold both orders) and the summary.
 Comparison compare_methods(const std::vector<NamedRelations>& inputs);
 
@@ -52,6 +69,10 @@ std::string free_motion_names(const std::array<bool, 12>& free_motion);
 
 /// Human-readable: the pairs table, then the summary table (pairs, agreement, mean differences).
 void print_comparison(const Comparison& comparison, std::ostream& out);
+
+/// The summary of one analysis: parts, tolerance, method, frame; a table of the contacting pairs
+/// (category, both DoCs, area, removability both ways); the pairs with X^cf = 0; the findings.
+void print_relations(const RelationSet& relations, std::ostream& out);
 
 /// CSV, one row per pair: assembly,reference,moving,category,doc_table,doc_kinematic,difference,
 /// free_motions,moving_removable,reference_removable (docs/formats.md: compare CSV). Fields with

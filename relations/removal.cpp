@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "geometry/ray_scene.hpp"
+#include "relations/contacts.hpp"
 
 namespace asmplan::relations {
 
@@ -35,11 +36,11 @@ constexpr double kSameDirectionAngle = 1e-4;
 constexpr double kSameNormalAngle = 2.0 * std::numbers::pi / 180.0;
 // Beyond this many distinct normals the cone edges are left to the sphere sample (cost is cubic).
 constexpr std::size_t kMaxConeNormals = 256;
+// Sliding directions tried in the plane of a contact whose normals are all parallel (every 15 deg).
+constexpr int kSlidingRing = 24;
 // A cone edge may violate a constraint by this much (n . d >= -slack): measured normals of
 // perpendicular planes are perpendicular to about 1e-9, so tight edges survive.
 constexpr double kConeSlack = 1e-3;
-// SPEC 3 default eps: 0.5 % of the smaller part's bounding-box diagonal.
-constexpr double kDefaultToleranceFraction = 0.005;
 // Edge samples every diagonal / 40: edge-edge crossings of features wider than that are found.
 constexpr double kEdgeSamplesPerDiagonal = 40.0;
 // A vertex offset goes tolerance/2 behind every face it lies on, i.e. tolerance/2 * s along the
@@ -51,11 +52,12 @@ constexpr std::size_t kRayChunk = 256;
 // threads give two per pitch. A ray still going after that counts as blocked (conservative).
 constexpr int kMaxHitsPerRay = 512;
 // Thread zone of a screw_hole contact (SPEC 3.3 unscrewing): radial band around the contact
-// radius that holds modelled threads (ISO metric depth is ~0.17 of the radius), the directions
-// within kThreadAxisAngle of the axis it applies to, and the axial margin (one radius).
+// radius that holds modelled threads (ISO metric depth is ~0.17 of the radius), the axial margin
+// (one radius), and the directions it applies to: the axis itself (a candidate from the contact),
+// not its neighbours, which would slip through the band's wall and count a tilted bolt as free.
 constexpr double kThreadBandInner = 0.75;
 constexpr double kThreadBandOuter = 1.25;
-constexpr double kThreadAxisAngle = 2.0 * std::numbers::pi / 180.0;
+constexpr double kThreadAxisAngle = 1e-3;
 
 double diagonal(const Eigen::AlignedBox3d& box) { return box.isEmpty() ? 0.0 : box.diagonal().norm(); }
 
@@ -359,17 +361,45 @@ void append_patch_normals(const Patch& patch, std::vector<Vector3d>& normals) {
   }
 }
 
-void append_cone_edges(const std::vector<Vector3d>& normals, DirectionSet& out) {
+/// The longest polygon edge of the planar patches, for orienting a ring of sliding directions
+/// along the contact's own geometry; zero when there is none.
+Vector3d longest_patch_edge(const std::vector<const Patch*>& patches) {
+  Vector3d longest = Vector3d::Zero();
+  for (const Patch* p : patches) {
+    if (p->kind != Patch::Kind::plane) continue;
+    for (std::size_t v = 0; v < p->points.size(); ++v) {
+      const Vector3d e = p->points[(v + 1) % p->points.size()] - p->points[v];
+      if (e.norm() > longest.norm()) longest = e;
+    }
+  }
+  return longest;
+}
+
+/// Edges of the free cone of `normals`, and when the normals are all (anti)parallel to one
+/// direction n — a plane or a part clamped between parallel faces, whose cone contains the whole
+/// plane perpendicular to n and so has no extreme rays — a ring of sliding directions in that
+/// plane, starting along the longest patch edge.
+void append_cone_edges(const std::vector<Vector3d>& normals, const std::vector<const Patch*>& patches,
+                       DirectionSet& out) {
   const std::vector<Vector3d> distinct = distinct_normals(normals);
-  if (distinct.size() > kMaxConeNormals) return;
+  if (distinct.empty() || distinct.size() > kMaxConeNormals) return;
   for (const Vector3d& e : free_cone_edges(distinct)) out.insert(e);
+  const Vector3d& n = distinct.front();
+  const double max_sin = std::sin(kSameNormalAngle);
+  if (!std::all_of(distinct.begin(), distinct.end(), [&](const Vector3d& m) { return n.cross(m).norm() <= max_sin; }))
+    return;
+  Vector3d u = longest_patch_edge(patches);
+  u -= u.dot(n) * n;
+  if (!(u.norm() > 1e-9)) u = n.unitOrthogonal();
+  u.normalize();
+  const Vector3d v = n.cross(u);
+  for (int j = 0; j < kSlidingRing; ++j) {
+    const double angle = 2.0 * std::numbers::pi * j / kSlidingRing;
+    out.insert(std::cos(angle) * u + std::sin(angle) * v);
+  }
 }
 
 }  // namespace
-
-double pair_tolerance(const geometry::Part& a, const geometry::Part& b) {
-  return kDefaultToleranceFraction * std::min(diagonal(a.bbox), diagonal(b.bbox));
-}
 
 std::vector<Vector3d> sphere_directions(std::size_t count) {
   const std::size_t half = (count + 1) / 2;
@@ -406,10 +436,12 @@ std::vector<Vector3d> free_cone_edges(const std::vector<Vector3d>& normals) {
 std::vector<Vector3d> contact_directions(const std::vector<Contact>& contacts, int moving) {
   DirectionSet out;
   std::vector<Vector3d> all_normals;
-  std::vector<std::vector<Vector3d>> per_contact;
+  std::vector<const Patch*> all_patches;
+  std::vector<std::pair<std::vector<Vector3d>, std::vector<const Patch*>>> per_contact;
   for (const Contact& c : contacts) {
     if (c.moving != moving) continue;
     std::vector<Vector3d> normals;
+    std::vector<const Patch*> patches;
     for (const Patch& p : c.patches) {
       if (p.kind == Patch::Kind::plane && p.normal.norm() > 0.0) out.insert(p.normal);
       if (p.kind == Patch::Kind::cylinder && p.axis.norm() > 0.0) {
@@ -417,12 +449,14 @@ std::vector<Vector3d> contact_directions(const std::vector<Contact>& contacts, i
         out.insert(-p.axis);
       }
       append_patch_normals(p, normals);
+      patches.push_back(&p);
     }
     all_normals.insert(all_normals.end(), normals.begin(), normals.end());
-    per_contact.push_back(std::move(normals));
+    all_patches.insert(all_patches.end(), patches.begin(), patches.end());
+    per_contact.emplace_back(std::move(normals), std::move(patches));
   }
-  for (const auto& normals : per_contact) append_cone_edges(normals, out);
-  append_cone_edges(all_normals, out);
+  for (const auto& [normals, patches] : per_contact) append_cone_edges(normals, patches, out);
+  append_cone_edges(all_normals, all_patches, out);
   return out.directions();
 }
 
@@ -477,7 +511,7 @@ std::vector<Removal> removal_directions(const geometry::Assembly& assembly, cons
     for (std::size_t j = range.begin(); j != range.end(); ++j) {
       const Job& job = jobs[j];
       const double tolerance =
-          options.tolerance ? *options.tolerance : pair_tolerance(assembly.parts[job.a], assembly.parts[job.b]);
+          options.tolerance ? *options.tolerance : default_tolerance(assembly.parts[job.a], assembly.parts[job.b]);
       job_free[j] = sweep_free(*geometry[job.a], *geometry[job.b], directions[job.g], tolerance,
                                zones[job.a * n + job.b])
                         ? 1

@@ -26,15 +26,12 @@
 namespace asmplan::relations {
 
 struct RemovalOptions {
-  /// eps in mm for every pair; unset: SPEC 3 default per pair (pair_tolerance).
+  /// eps in mm for every pair; unset: SPEC 3 default per pair (default_tolerance, contacts.hpp).
   std::optional<double> tolerance;
   /// Size of the uniform sphere sample (SPEC 3.3: at least 200); rounded up to even, because the
   /// sample is a Fibonacci hemisphere and its antipodes.
   std::size_t sphere_directions = 256;
 };
-
-/// SPEC 3 default eps of a pair: 0.5 % of the smaller part's bounding-box diagonal, in mm.
-double pair_tolerance(const geometry::Part& a, const geometry::Part& b);
 
 /** The uniform sphere sample: ceil(count / 2) points of a Fibonacci lattice on the upper
  *  hemisphere (z uniform in (0, 1), golden-angle longitude) followed by their antipodes, so the
@@ -50,7 +47,10 @@ std::vector<Eigen::Vector3d> free_cone_edges(const std::vector<Eigen::Vector3d>&
 /** The candidate directions of `moving` that come from its contacts (SPEC 3.3), in a
  *  deterministic order: plane normals (reference into moving), cylinder axes both ways, then the
  *  edges of the free cone of each contact's normals and of all its contacts' normals together.
- *  Normals of cylindrical patches enter the cones as the radial directions at their points.
+ *  Normals of cylindrical patches enter the cones as the radial directions at their points. A cone
+ *  whose normals are all (anti)parallel to one n (one plane, or a part clamped between parallel
+ *  faces) contains the whole plane perpendicular to n and has no extreme rays: it contributes 24
+ *  sliding directions in that plane instead, the first along the longest patch edge.
  *  Directions closer than 1e-4 rad are one. */
 std::vector<Eigen::Vector3d> contact_directions(const std::vector<Contact>& contacts, int moving);
 

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
+#include "geometry/load.hpp"
 #include "geometry/primitives.hpp"
 
 namespace asmplan::relations {
@@ -269,6 +271,27 @@ TEST(RemovalDirections, SinglePartAndDeterministicOrder) {
     EXPECT_EQ(again[k].free_mask, first[k].free_mask);
   }
 }
+
+}  // namespace
+}  // namespace asmplan::relations
+
+namespace asmplan::relations {
+namespace {
+
+std::filesystem::path source_path(const std::string& relative) { return std::filesystem::path(ASMPLAN_SOURCE_DIR) / relative; }
+
+class FactoryPegs : public ::testing::TestWithParam<const char*> {};
+
+// The NVIDIA Factory pairs: a loose peg through a hole in a 9 mm plate, flush with its bottom.
+TEST_P(FactoryPegs, RemovableAlongTheHoleAxisOnly) {
+  const auto assembly = geometry::load_assembly(source_path(std::string("datasets/factory_insertion/") + GetParam()));
+  ASSERT_EQ(assembly.parts.size(), 2U);
+  const auto removal = removal_directions(assembly, {});
+  EXPECT_EQ(axis_freedom(removal, 0, 1), (std::array<bool, 6>{false, false, false, false, true, true}));
+  EXPECT_EQ(axis_freedom(removal, 1, 0), (std::array<bool, 6>{false, false, false, false, true, true}));
+}
+
+INSTANTIATE_TEST_SUITE_P(Datasets, FactoryPegs, ::testing::Values("round_peg.json", "rectangular_peg.json"));
 
 }  // namespace
 }  // namespace asmplan::relations

@@ -1,0 +1,375 @@
+// The whole SPEC 3 analysis against the datasets' ground truth (build/datasets/*/expected.json,
+// written by asm-datasets) and the public pairs, plus the sanity rules every result must satisfy.
+#include "relations/analyze.hpp"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "geometry/errors.hpp"
+#include "geometry/load.hpp"
+#include "geometry/primitives.hpp"
+#include "relations/relations_io.hpp"
+#include "relations/removal.hpp"
+
+namespace asmplan::relations {
+namespace {
+
+namespace fs = std::filesystem;
+using Eigen::Vector3d;
+using nlohmann::json;
+
+const fs::path kDatasets = fs::path(ASMPLAN_BINARY_DIR) / "datasets";
+const fs::path kSourceDatasets = fs::path(ASMPLAN_SOURCE_DIR) / "datasets";
+
+json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  EXPECT_TRUE(in.good()) << file << " missing: build the asmplan_generated_datasets target";
+  return json::parse(in);
+}
+
+int part_index(const RelationSet& rs, const std::string& name) {
+  for (const auto& p : rs.parts)
+    if (p.name == name) return p.index;
+  ADD_FAILURE() << "no part " << name;
+  return 0;
+}
+
+const Contact* find_contact(const RelationSet& rs, int reference, int moving) {
+  for (const auto& c : rs.contacts)
+    if (c.reference == reference && c.moving == moving) return &c;
+  return nullptr;
+}
+
+std::vector<std::string> free_names(const std::array<bool, 12>& free) {
+  std::vector<std::string> out;
+  for (std::size_t j = 0; j < 12; ++j)
+    if (free[j]) out.emplace_back(kMotionNames[j]);
+  return out;
+}
+
+/// Directions of D_part free w.r.t. every one of `obstacles` at once (SPEC 4.1 strict).
+std::vector<Vector3d> free_from_all(const RelationSet& rs, int part, const std::vector<int>& obstacles) {
+  const Removal& r = rs.removal[static_cast<std::size_t>(part)];
+  std::vector<Vector3d> out;
+  for (std::size_t j = 0; j < r.directions.size(); ++j) {
+    if (std::all_of(obstacles.begin(), obstacles.end(), [&](int o) { return r.free(o, j); }))
+      out.push_back(r.directions[j]);
+  }
+  return out;
+}
+
+RelationSet analyze_file(const fs::path& file, const AnalysisOptions& options = {}) {
+  return analyze(geometry::load_assembly(file), options);
+}
+
+/// Every expected.json removal entry: X^cf as stated; for tight fits, exactly the listed directions
+/// are free (each found free, every free candidate within 1 degree of one of them).
+void expect_removal_matches(const RelationSet& rs, const json& expected, const std::string& where) {
+  for (const auto& e : expected["removal"]) {
+    const int part = part_index(rs, e["part"]), reference = part_index(rs, e["reference"]);
+    const std::string pair = where + ": " + e["part"].get<std::string>() + " from " + e["reference"].get<std::string>();
+    EXPECT_EQ(rs.free(reference, part), e["free"].get<bool>() ? 1 : 0) << pair;
+    if (!e.contains("directions") || e["directions"].empty()) continue;
+    std::vector<Vector3d> listed;
+    for (const auto& d : e["directions"]) listed.emplace_back(d[0].get<double>(), d[1].get<double>(), d[2].get<double>());
+    const std::vector<Vector3d> free = free_from_all(rs, part, {reference});
+    for (const Vector3d& d : listed) {
+      EXPECT_TRUE(std::any_of(free.begin(), free.end(), [&](const Vector3d& f) { return f.dot(d) > std::cos(1e-3); }))
+          << pair << " not free along " << d.transpose();
+    }
+    for (const Vector3d& f : free) {
+      EXPECT_TRUE(std::any_of(listed.begin(), listed.end(), [&](const Vector3d& d) { return f.dot(d) > std::cos(0.0175); }))
+          << pair << " free along " << f.transpose() << " which the ground truth rules out";
+    }
+  }
+}
+
+void expect_contacts_match(const RelationSet& rs, const json& expected, const std::string& where) {
+  std::set<std::pair<int, int>> listed;
+  for (const auto& e : expected["contacts"]) {
+    const int i = part_index(rs, e["reference"]), k = part_index(rs, e["moving"]);
+    listed.insert({std::min(i, k), std::max(i, k)});
+    const std::string pair = where + ": " + e["reference"].get<std::string>() + "-" + e["moving"].get<std::string>();
+    const Contact* c = find_contact(rs, i, k);
+    ASSERT_NE(c, nullptr) << pair << " not in contact";
+    EXPECT_EQ(to_string(c->category), e["category"].get<std::string>()) << pair;
+    EXPECT_EQ(c->doc_table, e["doc_table"].get<int>()) << pair;
+    if (e.contains("doc_kinematic")) {
+      EXPECT_EQ(c->doc_kinematic, e["doc_kinematic"].get<int>()) << pair;
+    }
+    if (e.contains("free_motions")) {
+      EXPECT_EQ(free_names(c->free_motion), e["free_motions"].get<std::vector<std::string>>()) << pair;
+    }
+  }
+  for (const auto& c : rs.contacts) {
+    EXPECT_TRUE(listed.count({std::min(c.reference, c.moving), std::max(c.reference, c.moving)}))
+        << where << ": unexpected contact " << rs.parts[c.reference].name << "-" << rs.parts[c.moving].name;
+  }
+}
+
+/// SPEC 3.1 identities every result satisfies.
+void expect_sane(const RelationSet& rs) {
+  const int n = rs.size();
+  ASSERT_EQ(rs.contact.rows(), n);
+  EXPECT_EQ(rs.contact, rs.contact.transpose()) << "X^ct symmetric";
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k) {
+      int free_sum = 0;
+      for (const auto& m : rs.free_motion) free_sum += m(i, k);
+      EXPECT_EQ(rs.doc_kinematic(i, k), 12 - free_sum) << i << "," << k;
+      if (rs.contact(i, k) == 0) {
+        EXPECT_EQ(rs.doc_table(i, k), 0);
+      }
+    }
+  }
+  EXPECT_EQ(rs.doc, rs.method == DocMethod::table ? rs.doc_table : rs.doc_kinematic);
+  ASSERT_EQ(rs.removal.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(rs.free, free_matrix(rs.removal));
+  EXPECT_EQ(rs.contacts.size(), static_cast<std::size_t>(rs.contact.sum()));
+}
+
+TEST(Analyze, FactoryRoundPegIsACylinderRemovableAlongItsAxis) {
+  const RelationSet rs = analyze_file(kSourceDatasets / "factory_insertion/round_peg.json");
+  expect_sane(rs);
+  const Contact* c = find_contact(rs, 0, 1);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->category, Category::cylinder);
+  EXPECT_EQ(c->doc_table, 8);
+  const Removal& peg = rs.removal[1];
+  for (const Vector3d& axis : {Vector3d(Vector3d::UnitZ()), Vector3d(-Vector3d::UnitZ())}) {
+    const auto j = find_direction(peg, axis);
+    ASSERT_TRUE(j);
+    EXPECT_TRUE(peg.free(0, *j));
+  }
+  for (const Vector3d& side : {Vector3d(Vector3d::UnitX()), Vector3d(-Vector3d::UnitX()), Vector3d(Vector3d::UnitY()),
+                               Vector3d(-Vector3d::UnitY())}) {
+    EXPECT_FALSE(peg.free(0, *find_direction(peg, side))) << side.transpose();
+  }
+}
+
+TEST(Analyze, FactoryRectangularPegIsFourPlanesRemovableAlongItsAxis) {
+  const RelationSet rs = analyze_file(kSourceDatasets / "factory_insertion/rectangular_peg.json");
+  expect_sane(rs);
+  const Contact* c = find_contact(rs, 0, 1);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->category, Category::four_planes);
+  EXPECT_EQ(c->doc_table, 10);
+  const Removal& peg = rs.removal[1];
+  EXPECT_TRUE(peg.free(0, *find_direction(peg, Vector3d::UnitZ())));
+  EXPECT_TRUE(peg.free(0, *find_direction(peg, -Vector3d::UnitZ())));
+  for (const Vector3d& side : {Vector3d(Vector3d::UnitX()), Vector3d(-Vector3d::UnitX()), Vector3d(Vector3d::UnitY()),
+                               Vector3d(-Vector3d::UnitY())}) {
+    EXPECT_FALSE(peg.free(0, *find_direction(peg, side))) << side.transpose();
+  }
+}
+
+TEST(Analyze, AsapBeamTouchesOnlyWhereBeamsMeet) {
+  const RelationSet rs = analyze_file(kSourceDatasets / "asap_beam/assembly.json");
+  expect_sane(rs);
+  // Posts 2 and 3 stand on the bottom beam 6; top beams 0 and 1 rest on posts 2 and 3.
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const auto& c : rs.contacts)
+    if (c.reference < c.moving) pairs.insert({rs.parts[c.reference].name, rs.parts[c.moving].name});
+  EXPECT_EQ(pairs, (std::set<std::pair<std::string, std::string>>{{"0", "2"}, {"1", "3"}, {"2", "6"}, {"3", "6"}}));
+  EXPECT_TRUE(std::none_of(rs.findings.begin(), rs.findings.end(), [](const auto& f) { return f.kind == "isolated"; }));
+}
+
+class Chainsaw : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    relations_ = new RelationSet(analyze_file(kDatasets / "chainsaw/assembly.json"));
+    expected_ = new json(read_json(kDatasets / "chainsaw/expected.json"));
+  }
+  static void TearDownTestSuite() {
+    delete relations_;
+    delete expected_;
+  }
+  static RelationSet* relations_;
+  static json* expected_;
+};
+RelationSet* Chainsaw::relations_ = nullptr;
+json* Chainsaw::expected_ = nullptr;
+
+TEST_F(Chainsaw, ContactsCategoriesAndRemovalMatchTheGroundTruth) {
+  const RelationSet& rs = *relations_;
+  ASSERT_EQ(rs.size(), 14);
+  expect_sane(rs);
+  expect_contacts_match(rs, *expected_, "chainsaw");
+  expect_removal_matches(rs, *expected_, "chainsaw");
+}
+
+// "a before b" holds because part a cannot leave the union of its witness obstacles (which contain
+// b) along any candidate direction, while without b it can: b is what forces the order.
+TEST_F(Chainsaw, EveryDocumentedPrecedenceFollowsFromTheRemovalMasks) {
+  const RelationSet& rs = *relations_;
+  const json& e = *expected_;
+  ASSERT_EQ(e["precedences"].size(), e["precedence_witnesses"].size());
+  ASSERT_FALSE(e["precedences"].empty());
+  for (std::size_t p = 0; p < e["precedences"].size(); ++p) {
+    const std::string a = e["precedences"][p][0], b = e["precedences"][p][1];
+    const json& witness = e["precedence_witnesses"][p];
+    ASSERT_EQ(witness["part"].get<std::string>(), a);
+    std::vector<int> obstacles, without_b;
+    for (const auto& o : witness["obstacles"]) {
+      obstacles.push_back(part_index(rs, o));
+      if (o != b) without_b.push_back(part_index(rs, o));
+    }
+    ASSERT_NE(std::find(obstacles.begin(), obstacles.end(), part_index(rs, b)), obstacles.end());
+    EXPECT_TRUE(free_from_all(rs, part_index(rs, a), obstacles).empty()) << a << " before " << b;
+    EXPECT_FALSE(free_from_all(rs, part_index(rs, a), without_b).empty()) << a << " blocked even without " << b;
+  }
+}
+
+TEST_F(Chainsaw, MethodAndFrameOptions) {
+  const geometry::Assembly assembly = geometry::load_assembly(kDatasets / "chainsaw/assembly.json");
+  AnalysisOptions kinematic;
+  kinematic.method = DocMethod::kinematic;
+  const RelationSet k = analyze(assembly, kinematic);
+  EXPECT_EQ(k.doc, relations_->doc_kinematic);
+  EXPECT_EQ(k.doc_table, relations_->doc_table);
+  EXPECT_EQ(relations_->doc, relations_->doc_table);
+  EXPECT_NE(relations_->doc_table, relations_->doc_kinematic);  // screw_hole: 10 by table, 8-9 by kinematics
+
+  AnalysisOptions world;
+  world.world_frame = true;
+  const RelationSet w = analyze(assembly, world);
+  EXPECT_EQ(w.frame, "world");
+  for (const auto& c : w.contacts) {
+    EXPECT_TRUE(c.frame.axes.isIdentity());
+    EXPECT_TRUE(c.frame.origin.isApprox(w.parts[c.moving].centroid));
+  }
+  expect_sane(w);
+  // The chainsaw is axis-aligned, so product axes and contact axes see the same free translations.
+  EXPECT_EQ(w.contact, relations_->contact);
+}
+
+TEST_F(Chainsaw, SameResultWithOneAndTwoThreads) {
+  const geometry::Assembly assembly = geometry::load_assembly(kDatasets / "chainsaw/assembly.json");
+  std::string one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = to_json(analyze(assembly, {})).dump();
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = to_json(analyze(assembly, {})).dump();
+  }
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one, to_json(*relations_).dump());
+}
+
+TEST(Analyze, PrimitivesSuiteMatchesItsGroundTruth) {
+  const json index = read_json(kDatasets / "primitives/index.json");
+  ASSERT_GE(index["cases"].size(), 40U);
+  for (const auto& c : index["cases"]) {
+    const std::string name = c["name"];
+    const fs::path dir = kDatasets / "primitives" / name;
+    const RelationSet rs = analyze_file(dir / "assembly.json");
+    const json expected = read_json(dir / "expected.json");
+    expect_sane(rs);
+    expect_contacts_match(rs, expected, name);
+    expect_removal_matches(rs, expected, name);
+  }
+}
+
+geometry::Part box_part(const std::string& name, const Vector3d& min, const Vector3d& max) {
+  geometry::Part p;
+  p.name = name;
+  p.mesh = geometry::box(min, max);
+  p.bbox = geometry::bounding_box(p.mesh);
+  p.mass.volume = (max - min).prod();
+  p.mass.center_of_mass = (min + max) / 2;
+  return p;
+}
+
+TEST(Analyze, SinglePartIsAWellFormedResultThatSaysSo) {
+  geometry::Assembly one;
+  one.parts.push_back(box_part("only", Vector3d::Zero(), Vector3d(10, 20, 30)));
+  one.parts[0].is_base = true;
+  const RelationSet rs = analyze(one, {});
+  expect_sane(rs);
+  EXPECT_EQ(rs.contact, IntMatrix::Zero(1, 1));
+  EXPECT_EQ(rs.free, IntMatrix::Ones(1, 1));
+  ASSERT_EQ(rs.findings.size(), 1U);
+  EXPECT_EQ(rs.findings[0].kind, "single_part");
+  EXPECT_NE(rs.findings[0].message.find("only"), std::string::npos);
+  // SPEC 3 default of the lone part: 0.5 % of its diagonal.
+  EXPECT_NEAR(rs.tolerance, 0.005 * std::sqrt(100.0 + 400.0 + 900.0), 1e-12);
+}
+
+TEST(Analyze, PartsThatDoNotTouchAreIsolatedAndFree) {
+  geometry::Assembly apart;
+  apart.parts.push_back(box_part("left", Vector3d::Zero(), Vector3d(10, 10, 10)));
+  apart.parts.push_back(box_part("right", Vector3d(30, 0, 0), Vector3d(40, 10, 10)));
+  apart.parts[0].is_base = true;
+  const RelationSet rs = analyze(apart, {});
+  expect_sane(rs);
+  EXPECT_TRUE(rs.contacts.empty());
+  EXPECT_EQ(rs.contact, IntMatrix::Zero(2, 2));
+  EXPECT_EQ(rs.free, IntMatrix::Ones(2, 2));
+  for (const auto& m : rs.free_motion) EXPECT_EQ(m, IntMatrix::Ones(2, 2));
+  ASSERT_EQ(rs.findings.size(), 2U);
+  EXPECT_EQ(rs.findings[0].kind, "isolated");
+  EXPECT_NE(rs.findings[0].message.find("'left'"), std::string::npos);
+  EXPECT_NE(rs.findings[1].message.find("'right'"), std::string::npos);
+  // Straight at the other part is blocked, away from it free.
+  const Removal& right = rs.removal[1];
+  EXPECT_FALSE(right.free(0, *find_direction(right, -Vector3d::UnitX())));
+  EXPECT_TRUE(right.free(0, *find_direction(right, Vector3d::UnitX())));
+}
+
+TEST(Analyze, GlobalToleranceIsReportedAndUsed) {
+  geometry::Assembly gap;
+  gap.parts.push_back(box_part("floor", Vector3d(-50, -50, -5), Vector3d(50, 50, 0)));
+  gap.parts.push_back(box_part("block", Vector3d(-10, -10, 0.3), Vector3d(10, 10, 10)));  // 0.3 mm above
+  gap.parts[0].is_base = true;
+  AnalysisOptions tight;
+  tight.tolerance = 0.1;
+  const RelationSet apart = analyze(gap, tight);
+  EXPECT_DOUBLE_EQ(apart.tolerance, 0.1);
+  EXPECT_EQ(apart.contact(0, 1), 0);
+  AnalysisOptions loose;
+  loose.tolerance = 0.5;
+  const RelationSet touching = analyze(gap, loose);
+  EXPECT_EQ(touching.contact(0, 1), 1);
+  EXPECT_EQ(find_contact(touching, 0, 1)->category, Category::plane);
+}
+
+TEST(Analyze, BadOptionsAreInputErrors) {
+  geometry::Assembly one;
+  one.parts.push_back(box_part("only", Vector3d::Zero(), Vector3d(1, 1, 1)));
+  one.parts[0].is_base = true;
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    AnalysisOptions o;
+    o.tolerance = bad;
+    EXPECT_THROW(analyze(one, o), InputError) << bad;
+  }
+  AnalysisOptions few;
+  few.sphere_directions = 100;
+  EXPECT_THROW(analyze(one, few), InputError);
+  EXPECT_THROW(analyze(geometry::Assembly{}, {}), InputError);
+}
+
+TEST(Analyze, ProgressReportsEveryStage) {
+  geometry::Assembly one;
+  one.parts.push_back(box_part("only", Vector3d::Zero(), Vector3d(1, 1, 1)));
+  one.parts[0].is_base = true;
+  std::vector<std::string> stages;
+  analyze(one, {}, [&](std::string_view stage, std::string_view summary, double seconds) {
+    stages.emplace_back(stage);
+    EXPECT_FALSE(summary.empty());
+    EXPECT_GE(seconds, 0.0);
+  });
+  EXPECT_EQ(stages, (std::vector<std::string>{"contacts", "classification", "removal"}));
+}
+
+}  // namespace
+}  // namespace asmplan::relations
