@@ -13,7 +13,7 @@ function(asmplan_module_tests module)
   gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-asmplan_module_tests(geometry asmplan_geometry nlohmann_json::nlohmann_json)
+asmplan_module_tests(geometry asmplan_geometry asmplan_datasets nlohmann_json::nlohmann_json TBB::tbb)
 asmplan_module_tests(relations asmplan_relations asmplan_geometry nlohmann_json::nlohmann_json TBB::tbb)
 asmplan_module_tests(sequencing asmplan_sequencing asmplan_relations_model TBB::tbb)
 asmplan_module_tests(apps asmplan_cli)

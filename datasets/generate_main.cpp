@@ -1,0 +1,44 @@
+// asm-datasets OUT_DIR: writes the generated datasets (datasets/README.md) below OUT_DIR:
+// chainsaw/, chainsaw_fine/, primitives/<case>_<placement>/ and primitives/index.json.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "apps/cli.hpp"
+#include "datasets/chainsaw.hpp"
+#include "datasets/primitive_cases.hpp"
+
+namespace {
+
+using namespace asmplan;
+
+/// The list of primitive cases with their category, for tools that iterate over the suite.
+nlohmann::ordered_json primitives_index(const std::vector<datasets::Dataset>& suite) {
+  nlohmann::ordered_json cases = nlohmann::ordered_json::array();
+  for (const auto& d : suite)
+    cases.push_back({{"name", d.name}, {"unit", d.unit}, {"category", d.expected.contacts.front().category}});
+  return {{"format", "asmplan.dataset_index"}, {"version", 1}, {"tool_version", ASMPLAN_VERSION}, {"cases", cases}};
+}
+
+int generate(const std::filesystem::path& out) {
+  datasets::write_dataset(datasets::chainsaw(), out / "chainsaw");
+  datasets::write_dataset(datasets::chainsaw_fine(), out / "chainsaw_fine");
+  const auto suite = datasets::primitives_suite();
+  for (const auto& d : suite) datasets::write_dataset(d, out / "primitives" / d.name);
+  cli::write_atomically(out / "primitives" / "index.json", primitives_index(suite).dump(2) + "\n");
+  std::cerr << "asm-datasets: wrote chainsaw, chainsaw_fine and " << suite.size() << " primitive cases to " << out.string()
+            << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Writes the generated asmplan datasets (chainsaw, primitives suite) below OUT_DIR"};
+  std::filesystem::path out;
+  app.add_option("OUT_DIR", out, "output directory (created)")->required();
+  return cli::run("asm-datasets", [&] {
+    app.parse(argc, argv);
+    return generate(out);
+  });
+}
