@@ -1,47 +1,188 @@
-/// asm-relations: loads an assembly and reports on it. Modes: --inspect (the parts table).
+/// asm-relations: from an assembled product to its constraint matrices (SPEC 3): relations.json,
+/// CSV matrices, the part graph as DOT, the table-vs-kinematic comparison; --inspect shows the parts.
+#include <tbb/global_control.h>
+
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include "apps/cli.hpp"
+#include "geometry/errors.hpp"
 #include "geometry/inspect.hpp"
 #include "geometry/load.hpp"
+#include "geometry/units.hpp"
+#include "relations/analyze.hpp"
+#include "relations/compare.hpp"
+#include "relations/relations_io.hpp"
 
 namespace {
 
+/// A double as the user would write it (0, -1, nan, 1e-05), for messages.
+std::string shortest(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+using namespace asmplan;
+
 struct Options {
-  std::string input;
-  std::optional<std::string> unit;
-  bool inspect = false;
-  bool json = false;
+  std::vector<std::string> inputs;
+  std::optional<std::string> output, csv_dir, dot_file, compare_csv, unit;
+  std::string method = "table", frame = "contact";
+  std::optional<double> tolerance;
+  std::optional<int> threads;
+  bool compare = false, inspect = false, json = false;
 };
 
-/// --inspect: parts table (or the asmplan.inspect JSON document) on stdout.
-int run_inspect(const Options& options) {
-  const asmplan::geometry::Assembly assembly =
-      asmplan::geometry::load_assembly(options.input, asmplan::geometry::LoadOptions{options.unit});
-  if (options.json)
-    std::cout << asmplan::geometry::inspect_json(assembly).dump(2) << "\n";
-  else
-    asmplan::geometry::print_parts_table(assembly, std::cout);
+/// The folder an output goes into must exist (write_atomically's rule), checked before the analysis
+/// runs so a typo costs nothing and the error stays the only line on stderr.
+void check_writable(const std::optional<std::string>& path, const char* option) {
+  if (!path || *path == "-") return;
+  const std::filesystem::path target(*path);
+  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError(std::string(option) + ": cannot write " + *path + ": directory " + dir.string() + " does not exist");
+}
+
+/// Options CLI11 cannot check alone; thrown before anything is read, so nothing is written.
+void validate(const Options& o, std::size_t input_count) {
+  if (o.tolerance && !(std::isfinite(*o.tolerance) && *o.tolerance > 0.0))
+    throw InputError("--tolerance must be a positive number in the input's unit, not " + shortest(*o.tolerance));
+  if (o.threads && *o.threads < 1) throw InputError("--threads must be at least 1, not " + std::to_string(*o.threads));
+  if (input_count > 1) {
+    if (o.output) throw InputError("-o writes one relations.json; " + std::to_string(input_count) + " inputs given");
+    if (o.csv_dir) throw InputError("--csv writes one assembly's matrices; " + std::to_string(input_count) + " inputs given");
+    if (o.dot_file) throw InputError("--dot writes one part graph; " + std::to_string(input_count) + " inputs given");
+  }
+  check_writable(o.output, "-o");
+  check_writable(o.csv_dir, "--csv");
+  check_writable(o.dot_file, "--dot");
+  check_writable(o.compare_csv, "--compare-csv");
+}
+
+void progress_line(const std::string& input, std::string_view stage, std::string_view summary, double seconds) {
+  char time[32];
+  std::snprintf(time, sizeof time, "%.2f s", seconds);
+  std::cerr << "asm-relations: " << input << ": " << stage << ": " << summary << " (" << time << ")\n";
+}
+
+geometry::Assembly load(const relations::NamedInput& input, const Options& o) {
+  const auto start = std::chrono::steady_clock::now();
+  geometry::Assembly assembly = geometry::load_assembly(input.path, geometry::LoadOptions{o.unit});
+  progress_line(input.name, "load", std::to_string(assembly.parts.size()) + " parts, read in " + assembly.source_unit,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return assembly;
+}
+
+relations::RelationSet analyse(const relations::NamedInput& input, const Options& o) {
+  const geometry::Assembly assembly = load(input, o);
+  relations::AnalysisOptions options;
+  // SPEC 3: eps is given in model units; everything inside is mm.
+  if (o.tolerance) options.tolerance = *o.tolerance * *geometry::millimetres_per_unit(assembly.source_unit);
+  options.method = o.method == "kinematic" ? relations::DocMethod::kinematic : relations::DocMethod::table;
+  options.world_frame = o.frame == "world";
+  return relations::analyze(assembly, options, [&](std::string_view stage, std::string_view summary, double seconds) {
+    progress_line(input.name, stage, summary, seconds);
+  });
+}
+
+int run_inspect(const std::vector<relations::NamedInput>& inputs, const Options& o) {
+  for (const auto& input : inputs) {
+    const geometry::Assembly assembly = geometry::load_assembly(input.path, geometry::LoadOptions{o.unit});
+    if (o.json)
+      std::cout << geometry::inspect_json(assembly).dump(2) << "\n";
+    else
+      geometry::print_parts_table(assembly, std::cout);
+  }
+  return 0;
+}
+
+/// Every output is composed before the first is written, so a failure leaves no partial set.
+int run_analysis(const std::vector<relations::NamedInput>& inputs, const Options& o) {
+  std::vector<relations::NamedRelations> results;
+  for (const auto& input : inputs) results.push_back({input.name, analyse(input, o)});
+
+  const relations::RelationSet& first = results.front().relations;
+  std::optional<std::string> json_text, dot_text;
+  if (o.output) json_text = relations::to_json(first).dump(2) + "\n";
+  if (o.dot_file) dot_text = relations::part_graph_dot(first);
+  std::optional<relations::Comparison> comparison;
+  if (o.compare) comparison = relations::compare_methods(results);
+
+  if (json_text) {
+    if (*o.output == "-")
+      std::cout << *json_text;
+    else
+      cli::write_atomically(*o.output, *json_text);
+  }
+  if (o.csv_dir) relations::write_relations_csv(first, *o.csv_dir);
+  if (dot_text) cli::write_atomically(*o.dot_file, *dot_text);
+  if (comparison) {
+    if (o.compare_csv) {
+      const std::filesystem::path pairs(*o.compare_csv);
+      std::filesystem::path summary = pairs;
+      summary.replace_extension();
+      summary += ".summary.csv";
+      cli::write_atomically(pairs, relations::comparison_csv(*comparison));
+      cli::write_atomically(summary, relations::comparison_summary_csv(*comparison));
+    }
+    relations::print_comparison(*comparison, std::cout);
+  } else if (!o.output && !o.csv_dir && !o.dot_file) {
+    for (std::size_t r = 0; r < results.size(); ++r) {
+      if (results.size() > 1) std::cout << (r > 0 ? "\n" : "") << "== " << results[r].name << "\n";
+      relations::print_relations(results[r].relations, std::cout);
+    }
+  }
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return asmplan::cli::run("asm-relations", [&] {
+  return cli::run("asm-relations", [&] {
     CLI::App app{"asm-relations: contacts, degree of constraint and removal directions of an assembly"};
-    Options options;
-    app.add_option("input", options.input, "mesh file, directory of mesh files, or asmplan.assembly manifest (.json)")
+    Options o;
+    app.add_option("input", o.inputs,
+                   "mesh file, directory of mesh files, asmplan.assembly manifest (.json), or a directory of "
+                   "assemblies (subdirectories with assembly.json)")
         ->required();
-    app.add_option("--unit", options.unit, "unit of the input numbers, overriding the file or manifest")
+    auto* output = app.add_option("-o,--output", o.output, "write relations.json here ('-': stdout)");
+    auto* csv = app.add_option("--csv", o.csv_dir, "write every matrix as DIR/<matrix>.csv");
+    auto* dot = app.add_option("--dot", o.dot_file, "write the part graph as Graphviz DOT");
+    app.add_option("--method", o.method, "which degree of constraint fills `doc`: table (default) or kinematic")
+        ->check(CLI::IsMember({"table", "kinematic"}));
+    app.add_option("--tolerance", o.tolerance, "contact tolerance eps in the input's unit (default: SPEC 3, per pair)");
+    app.add_option("--frame", o.frame, "frame of the 12 elementary motions: contact (default) or world")
+        ->check(CLI::IsMember({"contact", "world"}));
+    app.add_option("--threads", o.threads, "worker threads (default: all cores)");
+    auto* compare = app.add_flag("--compare", o.compare,
+                                 "print table vs kinematic DoC per contacting pair and per category, over all inputs");
+    app.add_option("--compare-csv", o.compare_csv, "with --compare: write the pairs as CSV (summary beside it)")
+        ->needs(compare);
+    auto* inspect = app.add_flag("--inspect", o.inspect, "print the parts table: label, base, volume, centre, bbox, findings");
+    app.add_flag("--json", o.json, "with --inspect: print the asmplan.inspect JSON document instead")->needs(inspect);
+    app.add_option("--unit", o.unit, "unit of the input numbers, overriding the file or manifest")
         ->check(CLI::IsMember({"m", "cm", "mm", "in"}));
-    app.add_flag("--inspect", options.inspect, "print the parts table: label, base, volume, centre, bbox, findings")
-        ->required();
-    app.add_flag("--json", options.json, "with --inspect: print the asmplan.inspect JSON document instead");
+    inspect->excludes(output)->excludes(csv)->excludes(dot)->excludes(compare);
     app.parse(argc, argv);
-    return run_inspect(options);
+
+    const std::vector<relations::NamedInput> inputs = relations::expand_inputs(o.inputs);
+    validate(o, inputs.size());
+    std::unique_ptr<tbb::global_control> threads;
+    if (o.threads)
+      threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      static_cast<std::size_t>(*o.threads));
+    return o.inspect ? run_inspect(inputs, o) : run_analysis(inputs, o);
   });
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "geometry/errors.hpp"
@@ -17,12 +18,19 @@ namespace asmplan::relations {
 
 namespace {
 
+/// A double as the user would write it (0, -1, nan, 1e-05), for messages.
+std::string shortest(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 // SPEC 3.3: the uniform part of the removal candidates has at least 200 directions.
 constexpr std::size_t kMinSphereDirections = 200;
 
 void validate(const geometry::Assembly& assembly, const AnalysisOptions& options) {
   if (options.tolerance && !(std::isfinite(*options.tolerance) && *options.tolerance > 0.0))
-    throw InputError("tolerance must be a positive number of mm, not " + std::to_string(*options.tolerance));
+    throw InputError("tolerance must be a positive number of mm, not " + shortest(*options.tolerance));
   if (options.sphere_directions < kMinSphereDirections)
     throw InputError("sphere_directions must be at least " + std::to_string(kMinSphereDirections) + " (SPEC 3.3), not " +
                      std::to_string(options.sphere_directions));
