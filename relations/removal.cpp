@@ -46,6 +46,8 @@ constexpr double kEdgeSamplesPerDiagonal = 40.0;
 // A vertex offset goes tolerance/2 behind every face it lies on, i.e. tolerance/2 * s along the
 // inward pseudonormal with s = 1 / min(cos); s is capped for knife edges (< 15 degrees).
 constexpr double kMaxOffsetScale = 4.0;
+// Samples per cluster of the sweep's culling tree.
+constexpr std::size_t kClusterSize = 32;
 // Rays per closest_hits call; a blocked direction stops after the first chunk that enters.
 constexpr std::size_t kRayChunk = 256;
 // A ray is followed through at most this many ignored hits (exits, thread flanks); modelled
@@ -141,14 +143,44 @@ std::vector<Sample> surface_samples(const Mesh& mesh) {
   return samples;
 }
 
-/// What a sweep needs of one part: its ray scene, samples and box.
+/// A run of spatially close samples and the box of their surface points.
+struct SampleCluster {
+  std::size_t begin = 0, end = 0;
+  Eigen::AlignedBox3d box;
+};
+
+/// Reorders samples[begin, end) into clusters of at most kClusterSize by median splits along the
+/// longest box side (a kd-tree's leaves), so a sweep can skip whole clusters whose swept box misses
+/// the other part's box instead of clipping every ray.
+void cluster_samples(std::vector<Sample>& samples, std::size_t begin, std::size_t end,
+                     std::vector<SampleCluster>& clusters) {
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = begin; i < end; ++i) box.extend(samples[i].point);
+  if (end - begin <= kClusterSize) {
+    clusters.push_back({begin, end, box});
+    return;
+  }
+  Eigen::Index axis = 0;
+  box.sizes().maxCoeff(&axis);
+  const std::size_t middle = begin + (end - begin) / 2;
+  std::nth_element(samples.begin() + static_cast<std::ptrdiff_t>(begin), samples.begin() + static_cast<std::ptrdiff_t>(middle),
+                   samples.begin() + static_cast<std::ptrdiff_t>(end),
+                   [axis](const Sample& a, const Sample& b) { return a.point[axis] < b.point[axis]; });
+  cluster_samples(samples, begin, middle, clusters);
+  cluster_samples(samples, middle, end, clusters);
+}
+
+/// What a sweep needs of one part: its ray scene, clustered samples and box.
 struct PartGeometry {
   RayScene scene;
   std::vector<Sample> samples;
+  std::vector<SampleCluster> clusters;
   Eigen::AlignedBox3d box;
 
   explicit PartGeometry(const Mesh& mesh)
-      : scene(mesh), samples(surface_samples(mesh)), box(geometry::bounding_box(mesh)) {}
+      : scene(mesh), samples(surface_samples(mesh)), box(geometry::bounding_box(mesh)) {
+    if (!samples.empty()) cluster_samples(samples, 0, samples.size(), clusters);
+  }
 };
 
 /// Cylinder band of a screw_hole contact in which hits along its axis are thread flanks.
@@ -274,13 +306,20 @@ bool side_blocked(const PartGeometry& from, const PartGeometry& target, const Ei
                   const Vector3d& direction, double length, double tolerance,
                   std::span<const ThreadZone* const> zones) {
   SideCaster caster(target.scene, direction, zones);
-  for (const Sample& s : from.samples) {
-    const Vector3d origin = s.point + 0.5 * tolerance * s.inward;
-    const auto range = clip_to_box(origin, direction, target_box, 0.0, length);
-    if (!range) continue;
-    const double near = std::max(range->first, 4.0 * target.scene.accuracy(origin));
-    if (near > range->second) continue;
-    if (caster.add(Ray{origin, direction, near, range->second})) return true;
+  // Ray origins lie within the largest offset, kMaxOffsetScale * tolerance / 2, of their points.
+  const double offset = 0.5 * kMaxOffsetScale * tolerance;
+  for (const SampleCluster& cluster : from.clusters) {
+    const Eigen::AlignedBox3d reach(cluster.box.min().array() - offset, cluster.box.max().array() + offset);
+    if (sweep_misses_box(target_box, reach, direction, length)) continue;
+    for (std::size_t i = cluster.begin; i < cluster.end; ++i) {
+      const Sample& s = from.samples[i];
+      const Vector3d origin = s.point + 0.5 * tolerance * s.inward;
+      const auto range = clip_to_box(origin, direction, target_box, 0.0, length);
+      if (!range) continue;
+      const double near = std::max(range->first, 4.0 * target.scene.accuracy(origin));
+      if (near > range->second) continue;
+      if (caster.add(Ray{origin, direction, near, range->second})) return true;
+    }
   }
   return caster.flush();
 }
