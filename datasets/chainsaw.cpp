@@ -120,9 +120,10 @@ ExpectedRemoval loose(const std::string& part, const std::string& reference) { r
 Expected ground_truth() {
   const Vector3d up(0, 0, 1), down(0, 0, -1);
   Expected e;
-  e.contacts = {{"P1", "P2", "cylinder", 8, {}, {}, {}},   {"P1", "P3", "plane", 5, {}, {}, {}},
-                {"P1", "P14", "two_planes", 8, {}, {}, {}}, {"P2", "P3", "cylinder", 8, {}, {}, {}},
-                {"P2", "P14", "plane", 5, {}, {}, {}},      {"P3", "P14", "plane", 5, {}, {}, {}}};
+  // Kinematic DoC: shaft + shoulder 9 (+Tz, +-Rz free), a plane 5, the L seat 8, a bare shank 8.
+  e.contacts = {{"P1", "P2", "cylinder", 8, 9, {}, {}},    {"P1", "P3", "plane", 5, 5, {}, {}},
+                {"P1", "P14", "two_planes", 8, 8, {}, {}}, {"P2", "P3", "cylinder", 8, 9, {}, {}},
+                {"P2", "P14", "plane", 5, 5, {}, {}},      {"P3", "P14", "plane", 5, 5, {}, {}}};
   e.precedences = {{"P2", "P3"}, {"P2", "P14"}, {"P3", "P14"}};
   e.witnesses = {{"P2", {"P1", "P3"}}, {"P2", {"P1", "P14"}}, {"P3", {"P1", "P2", "P14"}}};
   e.removal = {tight("P2", "P1", up),  tight("P1", "P2", down), loose("P3", "P1"),  loose("P1", "P3"),
@@ -131,8 +132,8 @@ Expected ground_truth() {
   for (std::size_t i = 0; i < 10; ++i) {
     const std::string b = bolt_name(i);
     const std::string plate = i < 5 ? "P3" : "P14";
-    e.contacts.push_back({"P1", b, "screw_hole", 10, {}, {}, {}});
-    e.contacts.push_back({plate, b, "screw_hole", 10, {}, {}, {}});
+    e.contacts.push_back({"P1", b, "screw_hole", 10, 8, {}, {}});   // shank only: the tip clears the bottom
+    e.contacts.push_back({plate, b, "screw_hole", 10, 9, {}, {}});  // shank + head on the plate
     e.precedences.push_back({plate, b});
     e.witnesses.push_back({plate, {"P1", b}});
     for (const auto& reference : {std::string("P1"), plate}) {

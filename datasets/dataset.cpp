@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "geometry/errors.hpp"
 #include "geometry/mass_properties.hpp"
 #include "geometry/pose.hpp"
 #include "geometry/units.hpp"
@@ -36,7 +37,7 @@ Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
 void replace_file(const std::filesystem::path& temporary, const std::filesystem::path& target) {
   std::error_code ec;
   std::filesystem::rename(temporary, target, ec);
-  if (ec) throw std::runtime_error("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
+  if (ec) throw InputError("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
 }
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
@@ -44,7 +45,7 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   {
     std::ofstream out(temporary, std::ios::binary);
     out << text;
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+    if (!out) throw InputError("cannot write " + temporary.string());
   }
   replace_file(temporary, file);
 }
@@ -163,7 +164,7 @@ const DatasetPart& part_named(const Dataset& dataset, const std::string& name) {
 void write_dataset(const Dataset& dataset, const std::filesystem::path& directory) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
-  if (ec) throw std::runtime_error("cannot create " + directory.string() + ": " + ec.message());
+  if (ec) throw InputError("cannot create " + directory.string() + ": " + ec.message());
   for (const auto& part : dataset.parts)
     write_text(directory / mesh_file(part), binary_stl(part.mesh, "asmplan " + dataset.name + " " + part.name));
   write_text(directory / "expected.json", expected_json(dataset).dump(2) + "\n");

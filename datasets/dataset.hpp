@@ -88,7 +88,7 @@ const DatasetPart& part_named(const Dataset& dataset, const std::string& name);
 /**
  * Writes `directory`/<part>.stl (binary STL, one per part), `assembly.json` and `expected.json`;
  * creates `directory`. Each file is written under a temporary name and then renamed.
- * @throws std::runtime_error when a file cannot be written.
+ * @throws asmplan::InputError (the CLI's exit code 2) when the directory or a file cannot be written.
  */
 void write_dataset(const Dataset& dataset, const std::filesystem::path& directory);
 

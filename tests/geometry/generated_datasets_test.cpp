@@ -15,6 +15,7 @@
 #include "datasets/csg.hpp"
 #include "datasets/primitive_cases.hpp"
 #include "datasets/shapes.hpp"
+#include "geometry/errors.hpp"
 #include "geometry/load.hpp"
 #include "geometry/primitives.hpp"
 
@@ -425,8 +426,14 @@ TEST(PrimitivesSuite, ExpectedContactsAreConsistent) {
       ASSERT_TRUE(c.doc_kinematic && c.frame) << d.name;
       EXPECT_EQ(*c.doc_kinematic, 12 - static_cast<int>(c.free_motions.size())) << d.name;
       EXPECT_EQ(c.doc_table, c.category == "other" ? *c.doc_kinematic : table_doc(c.category)) << d.name;
-      for (const auto& m : c.free_motions)
-        EXPECT_NE(std::find(kMotionNames.begin(), kMotionNames.end(), m), kMotionNames.end()) << m;
+      // Names from kMotionNames, in its order (readers compare the lists as they are).
+      std::ptrdiff_t previous = -1;
+      for (const auto& m : c.free_motions) {
+        const auto at = std::find(kMotionNames.begin(), kMotionNames.end(), m) - kMotionNames.begin();
+        EXPECT_LT(at, 12) << d.name << ": " << m;
+        EXPECT_GT(at, previous) << d.name << ": " << m << " out of order";
+        previous = at;
+      }
       const Eigen::Matrix3d& axes = c.frame->axes;
       EXPECT_TRUE((axes.transpose() * axes).isIdentity(1e-12)) << d.name;
       EXPECT_NEAR(axes.determinant(), 1.0, 1e-12) << d.name;
@@ -502,6 +509,14 @@ TEST(DatasetFiles, ManifestExpectedAndStlFilesAreWritten) {
   EXPECT_EQ(expected["contacts"][0]["doc_table"], 10);
   EXPECT_EQ(expected["contacts"][0]["doc_kinematic"], 9);
   EXPECT_EQ(expected["removal"][0]["directions"].size(), 1u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DatasetFiles, UnwritableDirectoryIsAnInputError) {
+  const auto dir = scratch_directory();
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "file") << "not a directory";
+  EXPECT_THROW(write_dataset(primitive(PrimitiveCase::plane, primitive_placements()[0]), dir / "file" / "plane"), InputError);
   std::filesystem::remove_all(dir);
 }
 
