@@ -9,3 +9,11 @@ target_link_libraries(bench_rays PRIVATE asmplan_geometry benchmark::benchmark C
 # NSGA-III on DTLZ1-4 against Deb & Jain 2014 Table III (docs/performance.md: moea).
 add_executable(bench_dtlz bench_dtlz.cpp)
 target_link_libraries(bench_dtlz PRIVATE asmplan_sequencing benchmark::benchmark TBB::tbb asmplan_warnings)
+
+# asm-relations time per stage on the chainsaw and chainsaw_fine (docs/performance.md: relations);
+# reads the datasets asm-datasets generates into the build tree.
+add_executable(bench_relations bench_relations.cpp)
+target_link_libraries(bench_relations PRIVATE asmplan_relations asmplan_geometry benchmark::benchmark TBB::tbb
+  asmplan_warnings)
+target_compile_definitions(bench_relations PRIVATE ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(bench_relations asmplan_generated_datasets)

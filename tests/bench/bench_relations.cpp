@@ -1,0 +1,91 @@
+// asm-relations time per stage (load, contacts, classification + kinematics, removal) on the
+// 14-part chainsaw and its 10x finer tessellation (docs/performance.md: relations). Target: the
+// chainsaw from file to RelationSet in under 2 s on 2 cores. Wall-clock times (UseRealTime): the
+// stages run on every core oneTBB is given (all by default; --threads-like limits via
+// tbb::global_control in the Threads/ variants).
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "geometry/load.hpp"
+#include "relations/analyze.hpp"
+#include "relations/contacts.hpp"
+#include "relations/removal.hpp"
+
+namespace {
+
+using namespace asmplan;
+
+std::filesystem::path dataset(const std::string& name) {
+  return std::filesystem::path(ASMPLAN_BINARY_DIR) / "datasets" / name / "assembly.json";
+}
+
+const geometry::Assembly& assembly(const std::string& name) {
+  static std::map<std::string, geometry::Assembly> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, geometry::load_assembly(dataset(name))).first;
+  return it->second;
+}
+
+std::size_t triangles(const geometry::Assembly& a) {
+  std::size_t n = 0;
+  for (const auto& p : a.parts) n += p.mesh.triangles.size();
+  return n;
+}
+
+void Load(benchmark::State& state, const std::string& name) {
+  for (auto _ : state) benchmark::DoNotOptimize(geometry::load_assembly(dataset(name)));
+  state.counters["triangles"] = static_cast<double>(triangles(assembly(name)));
+}
+
+/// The whole analysis with its stages as counters (seconds per run, from analyze's progress).
+void Analyze(benchmark::State& state, const std::string& name) {
+  const geometry::Assembly& a = assembly(name);
+  const auto threads = static_cast<std::size_t>(state.range(0));
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  std::map<std::string, double> seconds;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(relations::analyze(a, {}, [&](std::string_view stage, std::string_view, double s) {
+      seconds[std::string(stage)] += s;
+    }));
+  }
+  for (const auto& [stage, total] : seconds)
+    state.counters[stage + "_s"] = benchmark::Counter(total / static_cast<double>(state.iterations()));
+  state.counters["threads"] = static_cast<double>(threads);
+}
+
+/// Removal alone, contacts computed once outside the loop.
+void Removal(benchmark::State& state, const std::string& name) {
+  const geometry::Assembly& a = assembly(name);
+  const relations::RelationSet rs = relations::analyze(a, {});
+  std::size_t directions = 0;
+  for (const auto& r : rs.removal) directions += r.directions.size();
+  for (auto _ : state) benchmark::DoNotOptimize(relations::removal_directions(a, rs.contacts));
+  state.counters["directions"] = static_cast<double>(directions);
+  state.counters["pair_directions"] = static_cast<double>(directions * (a.parts.size() - 1));
+}
+
+/// From file to RelationSet, what `asm-relations INPUT -o relations.json` does before writing.
+void EndToEnd(benchmark::State& state, const std::string& name) {
+  for (auto _ : state) benchmark::DoNotOptimize(relations::analyze(geometry::load_assembly(dataset(name)), {}));
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(Load, chainsaw, std::string("chainsaw"))->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Load, chainsaw_fine, std::string("chainsaw_fine"))->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Analyze, chainsaw, std::string("chainsaw"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Analyze, chainsaw_fine, std::string("chainsaw_fine"))
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
+BENCHMARK_CAPTURE(Removal, chainsaw, std::string("chainsaw"))->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Removal, chainsaw_fine, std::string("chainsaw_fine"))->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(EndToEnd, chainsaw, std::string("chainsaw"))->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();
