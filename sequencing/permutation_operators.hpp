@@ -16,10 +16,10 @@ namespace asmplan::sequencing {
 /// docs/formats.md (asm-sequence) and the tuning table in docs/performance.md.
 struct PermutationRates {
   double crossover = 0.9;
-  double swap = 0.1;
-  double insertion = 0.1;
-  double cut_and_paste = 0.1;
-  double break_and_join = 0.05;
+  double swap = 0.4;
+  double insertion = 0.4;
+  double cut_and_paste = 0.4;
+  double break_and_join = 0.1;
 };
 
 /// OX on positions 1..N-1: the child keeps a random slice of `a` in place and fills the other

@@ -10,6 +10,14 @@ target_link_libraries(bench_rays PRIVATE asmplan_geometry benchmark::benchmark C
 add_executable(bench_dtlz bench_dtlz.cpp)
 target_link_libraries(bench_dtlz PRIVATE asmplan_sequencing benchmark::benchmark TBB::tbb asmplan_warnings)
 
+# asm-sequence: time per trial against pagmo2's nsga2, the 1000 x 500 run, available-rate table
+# (docs/performance.md: sequencing). pagmo is linked into this benchmark only.
+find_package(pagmo REQUIRED)
+add_executable(bench_sequence bench_sequence.cpp)
+target_link_libraries(bench_sequence PRIVATE asmplan_sequencing asmplan_relations_model Pagmo::pagmo benchmark::benchmark
+  TBB::tbb asmplan_warnings)
+target_compile_definitions(bench_sequence PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # asm-relations time per stage on the chainsaw and chainsaw_fine (docs/performance.md: relations);
 # reads the datasets asm-datasets generates into the build tree.
 add_executable(bench_relations bench_relations.cpp)
