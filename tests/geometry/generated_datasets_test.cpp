@@ -407,6 +407,23 @@ TEST(PrimitivesSuite, MeshesAreClosedOrientedAndPlacedWithTheirUnit) {
   }
 }
 
+TEST(PrimitivesSuite, VolumesAreThoseOfTheDrawings) {
+  // datasets/primitives/README.md; canonical placement, mm.
+  const std::map<PrimitiveCase, std::pair<double, double>> expected{
+      {PrimitiveCase::plane, {80.0 * 60 * 10, 30.0 * 20 * 20}},
+      {PrimitiveCase::five_planes, {70.0 * 60 * 25 - 40.0 * 30 * 10, 40.0 * 30 * 20}},
+      {PrimitiveCase::four_planes_square_tube, {50.0 * 50 * 40 - 20.0 * 20 * 40, 20.0 * 20 * 60}},
+      {PrimitiveCase::cylinder, {60.0 * 60 * 20 - ngon(8, 96) * 20, ngon(8, 40) * 40}},
+      {PrimitiveCase::screw_hole, {50.0 * 50 * 30 - ngon(5, 32) * 20, ngon(5, 32) * 15 + ngon(9, 32) * 6}},
+      {PrimitiveCase::captured, {ngon(12, 40) * 10 + ngon(6, 40) * 40, (ngon(11, 96) - ngon(6, 96)) * 20}},
+  };
+  for (const auto& [which, volumes] : expected) {
+    const Dataset d = primitive(which, primitive_placements()[0]);
+    EXPECT_NEAR(volume(d.parts[0].mesh), volumes.first, 1e-9 * volumes.first) << d.name << " A";
+    EXPECT_NEAR(volume(d.parts[1].mesh), volumes.second, 1e-9 * volumes.second) << d.name << " B";
+  }
+}
+
 /// Fig. 4 table (SPEC 3.2); `other` takes the kinematic value.
 int table_doc(const std::string& category) {
   static const std::map<std::string, int> table{{"plane", 5},     {"two_planes", 8}, {"three_planes", 9}, {"four_planes", 10},
