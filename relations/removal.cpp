@@ -268,6 +268,7 @@ class SideCaster {
 
   /// Casts the queued rays, following them past ignored hits; true when one enters.
   bool flush() {
+    keep_hitting_rays();
     for (int round = 0; !rays_.empty(); ++round) {
       if (round == kMaxHitsPerRay) return true;
       hits_.resize(rays_.size());
@@ -289,6 +290,17 @@ class SideCaster {
   }
 
  private:
+  /// Most rays of a sweep miss; occlusion queries (about twice as fast as closest hits,
+  /// docs/performance.md: rays) drop them before the hits that remain are classified.
+  void keep_hitting_rays() {
+    occluded_.resize(rays_.size());
+    target_.any_hits(rays_, occluded_);
+    std::size_t kept = 0;
+    for (std::size_t r = 0; r < rays_.size(); ++r)
+      if (occluded_[r] != 0) rays_[kept++] = rays_[r];
+    rays_.resize(kept);
+  }
+
   [[nodiscard]] bool in_thread_zone(const Vector3d& p) const {
     return std::any_of(zones_.begin(), zones_.end(), [&](const ThreadZone* z) { return z->contains(p); });
   }
@@ -298,6 +310,7 @@ class SideCaster {
   std::span<const ThreadZone* const> zones_;
   std::vector<Ray> rays_, next_;
   std::vector<RayHit> hits_;
+  std::vector<std::uint8_t> occluded_;
 };
 
 /// Rays from `from`'s samples along `direction` for [0, length], clipped to `target_box`, against
