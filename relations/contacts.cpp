@@ -1,2 +1,549 @@
-// Placeholder until contact detection lands.
-namespace asmplan::relations {}
+#include "relations/contacts.hpp"
+
+#include <CGAL/Box_intersection_d/Box_with_info_d.h>
+#include <CGAL/box_intersection_d.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <utility>
+
+#include "geometry/errors.hpp"
+#include "relations/cylinders.hpp"
+#include "relations/interference.hpp"
+#include "relations/planar_overlap.hpp"
+
+namespace asmplan::relations {
+
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+using geometry::Mesh;
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+struct PartData {
+  MeshSurface surface;
+  std::unique_ptr<SolidQueries> solid;
+  Vec3 centroid = Vec3::Zero();
+};
+
+Vec3 part_centroid(const geometry::Part& part) {
+  if (part.mass.volume > 0.0) return part.mass.center_of_mass;
+  return part.bbox.center();
+}
+
+std::pair<Vec3, Vec3> plane_basis(const Vec3& n) {
+  const Vec3 helper = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 u = helper.cross(n).normalized();
+  return {u, n.cross(u)};
+}
+
+// ---- convex clipping (Sutherland-Hodgman) with a linear height attribute ---------------------
+
+struct ClipPoint {
+  Vec2 p;
+  double h;  ///< height of the other surface above this point of the plane
+};
+using ClipPolygon = std::vector<ClipPoint>;
+
+/// Keeps the part of `polygon` where side(point) >= 0 (side affine in the point).
+template <class Side>
+ClipPolygon clip(const ClipPolygon& polygon, Side side) {
+  ClipPolygon out;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const ClipPoint& a = polygon[i];
+    const ClipPoint& b = polygon[(i + 1) % n];
+    const double sa = side(a), sb = side(b);
+    if (sa >= 0) out.push_back(a);
+    if ((sa >= 0) != (sb >= 0)) {
+      const double t = sa / (sa - sb);
+      out.push_back({a.p + t * (b.p - a.p), a.h + t * (b.h - a.h)});
+    }
+  }
+  return out;
+}
+
+ClipPolygon clip_to_slab(ClipPolygon polygon, double lo, double hi) {
+  polygon = clip(polygon, [lo](const ClipPoint& q) { return q.h - lo; });
+  return clip(polygon, [hi](const ClipPoint& q) { return hi - q.h; });
+}
+
+double signed_area(const ClipPolygon& polygon, Vec2* centroid = nullptr) {
+  double twice = 0.0;
+  Vec2 c = Vec2::Zero();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2& a = polygon[i].p;
+    const Vec2& b = polygon[(i + 1) % polygon.size()].p;
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    twice += cross;
+    c += cross * (a + b);
+  }
+  if (centroid && twice != 0.0) *centroid = c / (3.0 * twice);
+  return 0.5 * twice;
+}
+
+// ---- triangle pairs ------------------------------------------------------------------------------
+
+struct TriangleContact {
+  int a = 0, b = 0;     ///< triangle of the reference, of the moving part
+  Vec3 piece_centroid;  ///< centroid of their overlap, on the reference triangle's plane
+};
+
+/// Overlap of triangle tb (moving) projected onto triangle ta (reference) where the gap is within
+/// [-eps, eps]; nullopt when the normals are not opposed or the overlap has no area.
+std::optional<TriangleContact> triangle_contact(const Mesh& ma, const Vec3& na, int ta, const Mesh& mb, const Vec3& nb,
+                                                int tb, double eps, double cos_tol, double min_area) {
+  if (na.dot(nb) > -cos_tol) return std::nullopt;
+  const Vec3 a0 = ma.corner(static_cast<std::size_t>(ta), 0);
+  const Vec3 u = (ma.corner(static_cast<std::size_t>(ta), 1) - a0).normalized();
+  const Vec3 v = na.cross(u);
+  auto to_2d = [&](const Vec3& p) { return Vec2((p - a0).dot(u), (p - a0).dot(v)); };
+  ClipPolygon polygon;
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 p = mb.corner(static_cast<std::size_t>(tb), c);
+    polygon.push_back({to_2d(p), (p - a0).dot(na)});
+  }
+  polygon = clip_to_slab(std::move(polygon), -eps, eps);
+  std::array<Vec2, 3> corners{};
+  for (int c = 0; c < 3; ++c) corners[static_cast<std::size_t>(c)] = to_2d(ma.corner(static_cast<std::size_t>(ta), c));
+  for (std::size_t e = 0; e < 3 && polygon.size() >= 3; ++e) {
+    const Vec2 from = corners[e], edge = corners[(e + 1) % 3] - corners[e];
+    polygon = clip(polygon, [&](const ClipPoint& q) {
+      const Vec2 d = q.p - from;
+      return edge.x() * d.y() - edge.y() * d.x();
+    });
+  }
+  if (polygon.size() < 3) return std::nullopt;
+  Vec2 centroid = Vec2::Zero();
+  if (std::abs(signed_area(polygon, &centroid)) <= min_area) return std::nullopt;
+  return TriangleContact{ta, tb, a0 + centroid.x() * u + centroid.y() * v};
+}
+
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
+
+/// Boxes of the non-degenerate, non-cylinder triangles of `mesh` that meet `region`, grown by
+/// `grow` on every side.
+std::vector<Box> triangle_boxes(const Mesh& mesh, const MeshSurface& surface, const Eigen::AlignedBox3d& region,
+                                double grow) {
+  std::vector<Box> boxes;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (surface.normals[t].isZero() || surface.cylinder_of[t] >= 0) continue;
+    Eigen::AlignedBox3d box(mesh.corner(t, 0));
+    box.extend(mesh.corner(t, 1));
+    box.extend(mesh.corner(t, 2));
+    if (!box.intersects(region)) continue;
+    double lo[3], hi[3];
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = box.min()[i] - grow;
+      hi[i] = box.max()[i] + grow;
+    }
+    boxes.emplace_back(lo, hi, static_cast<int>(t));
+  }
+  return boxes;
+}
+
+Eigen::AlignedBox3d grown(Eigen::AlignedBox3d box, double by) {
+  box.min().array() -= by;
+  box.max().array() += by;
+  return box;
+}
+
+// ---- planar patches --------------------------------------------------------------------------
+
+/// A planar patch with what the region test needs beyond Patch: its full polygon with holes.
+struct PlanarShape {
+  Vec3 origin, u, v, n;
+  Polygon2 polygon;
+  [[nodiscard]] Vec3 to_3d(const Vec2& p) const { return origin + p.x() * u + p.y() * v; }
+};
+
+struct PatchCandidate {
+  Patch patch;
+  std::optional<PlanarShape> shape;  ///< planar patches only
+  std::size_t order = 0;             ///< sort key: first triangle contact inside it
+};
+
+bool inside_loop(const std::vector<Vec2>& loop, const Vec2& p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+    const Vec2 &a = loop[i], &b = loop[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+bool inside_polygon(const Polygon2& polygon, const Vec2& p) {
+  if (!inside_loop(polygon.outer, p)) return false;
+  return std::none_of(polygon.holes.begin(), polygon.holes.end(),
+                      [&](const std::vector<Vec2>& hole) { return inside_loop(hole, p); });
+}
+
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+template <class F>
+void for_each_loop(const Polygon2& polygon, F f) {
+  f(polygon.outer);
+  for (const auto& hole : polygon.holes) f(hole);
+}
+
+double distance_to_planar(const PlanarShape& shape, const Vec3& p) {
+  const Vec3 q = p - shape.origin;
+  const double h = q.dot(shape.n);
+  const Vec2 in_plane(q.dot(shape.u), q.dot(shape.v));
+  if (inside_polygon(shape.polygon, in_plane)) return std::abs(h);
+  double d = std::numeric_limits<double>::infinity();
+  for_each_loop(shape.polygon, [&](const std::vector<Vec2>& loop) {
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      d = std::min(d, distance_to_segment(in_plane, loop[i], loop[(i + 1) % loop.size()]));
+  });
+  return std::hypot(h, d);
+}
+
+/// Points standing for a patch's extent in the region test: polygon vertices and edge midpoints,
+/// or the cylinder's samples (both rims).
+std::vector<Vec3> outline_points(const PatchCandidate& c) {
+  if (!c.shape) return c.patch.points;
+  std::vector<Vec3> out;
+  for_each_loop(c.shape->polygon, [&](const std::vector<Vec2>& loop) {
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      out.push_back(c.shape->to_3d(loop[i]));
+      out.push_back(c.shape->to_3d(0.5 * (loop[i] + loop[(i + 1) % loop.size()])));
+    }
+  });
+  return out;
+}
+
+double distance_to_patch(const PatchCandidate& c, const Vec3& p) {
+  return c.shape ? distance_to_planar(*c.shape, p) : distance_to_cylinder_band(c.patch, p);
+}
+
+/// Drops vertices within `tolerance` of the chord of their neighbours (collinear runs from the
+/// triangulation) and repeated vertices.
+std::vector<Vec2> simplified(const std::vector<Vec2>& loop, double tolerance) {
+  std::vector<Vec2> out = loop;
+  bool changed = true;
+  while (changed && out.size() > 3) {
+    changed = false;
+    for (std::size_t i = 0; i < out.size() && out.size() > 3; ++i) {
+      const Vec2& prev = out[(i + out.size() - 1) % out.size()];
+      const Vec2& next = out[(i + 1) % out.size()];
+      if (distance_to_segment(out[i], prev, next) <= tolerance) {
+        out.erase(out.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+      }
+    }
+  }
+  return out;
+}
+
+struct PlaneCluster {
+  Vec3 normal, origin;
+  double offset = 0.0;
+  std::vector<std::size_t> members;  ///< indices into the sorted triangle contacts
+};
+
+class PairAnalysis {
+ public:
+  PairAnalysis(const geometry::Assembly& assembly, const std::vector<PartData>& data, int i, int k, double eps,
+               double parallel_angle_deg)
+      : ma_(assembly.parts[static_cast<std::size_t>(i)].mesh),
+        mb_(assembly.parts[static_cast<std::size_t>(k)].mesh),
+        sa_(data[static_cast<std::size_t>(i)].surface),
+        sb_(data[static_cast<std::size_t>(k)].surface),
+        moving_centroid_(data[static_cast<std::size_t>(k)].centroid),
+        eps_(eps),
+        angle_deg_(parallel_angle_deg),
+        cos_tol_(std::cos(parallel_angle_deg * kDegree)),
+        bbox_a_(assembly.parts[static_cast<std::size_t>(i)].bbox),
+        bbox_b_(assembly.parts[static_cast<std::size_t>(k)].bbox) {
+    contact_.reference = i;
+    contact_.moving = k;
+    contact_.tolerance = eps;
+  }
+
+  std::optional<PairContact> run() {
+    std::vector<PatchCandidate> candidates = cylinder_patches();
+    std::vector<PatchCandidate> planes = planar_patches();
+    std::stable_sort(planes.begin(), planes.end(),
+                     [](const PatchCandidate& x, const PatchCandidate& y) { return x.order < y.order; });
+    candidates.insert(candidates.end(), std::make_move_iterator(planes.begin()), std::make_move_iterator(planes.end()));
+    if (candidates.empty()) return std::nullopt;
+    contact_.region = regions(candidates);
+    for (auto& c : candidates) contact_.patches.push_back(std::move(c.patch));
+    return contact_;
+  }
+
+ private:
+  std::vector<PatchCandidate> cylinder_patches() const {
+    std::vector<PatchCandidate> out;
+    for (const auto& ca : sa_.cylinders)
+      for (const auto& cb : sb_.cylinders) {
+        auto patch = cylinder_contact(ca, ma_, cb, mb_, eps_, angle_deg_);
+        if (!patch) continue;
+        // Axis towards the moving part's centroid: +z of the contact frame is then the way out.
+        if ((moving_centroid_ - patch->axis_point).dot(patch->axis) < 0) {
+          patch->axis = -patch->axis;
+          std::swap(patch->axis_min, patch->axis_max);
+          patch->axis_min = -patch->axis_min;
+          patch->axis_max = -patch->axis_max;
+        }
+        out.push_back({std::move(*patch), std::nullopt, 0});
+      }
+    return out;
+  }
+
+  std::vector<TriangleContact> triangle_contacts() const {
+    const double min_area = 1e-6 * eps_ * eps_;
+    std::vector<Box> boxes_a = triangle_boxes(ma_, sa_, grown(bbox_b_, eps_), 0.5 * eps_);
+    std::vector<Box> boxes_b = triangle_boxes(mb_, sb_, grown(bbox_a_, eps_), 0.5 * eps_);
+    std::vector<std::pair<int, int>> candidates;
+    CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
+                             [&](const Box& a, const Box& b) { candidates.emplace_back(a.info(), b.info()); });
+    std::sort(candidates.begin(), candidates.end());  // box_intersection_d reports in no fixed order
+    std::vector<TriangleContact> out;
+    for (const auto& [ta, tb] : candidates) {
+      auto c = triangle_contact(ma_, sa_.normals[static_cast<std::size_t>(ta)], ta, mb_,
+                                sb_.normals[static_cast<std::size_t>(tb)], tb, eps_, cos_tol_, min_area);
+      if (c) out.push_back(*c);
+    }
+    return out;
+  }
+
+  std::vector<PlaneCluster> plane_clusters(const std::vector<TriangleContact>& contacts) const {
+    std::vector<PlaneCluster> clusters;
+    for (std::size_t m = 0; m < contacts.size(); ++m) {
+      const auto ta = static_cast<std::size_t>(contacts[m].a);
+      const Vec3& n = sa_.normals[ta];
+      const Vec3 centre = (ma_.corner(ta, 0) + ma_.corner(ta, 1) + ma_.corner(ta, 2)) / 3.0;
+      auto match = std::find_if(clusters.begin(), clusters.end(), [&](const PlaneCluster& c) {
+        return n.dot(c.normal) >= cos_tol_ && std::abs(c.normal.dot(centre) - c.offset) <= eps_;
+      });
+      if (match == clusters.end()) {
+        clusters.push_back({n, ma_.corner(ta, 0), n.dot(centre), {}});
+        match = clusters.end() - 1;
+      }
+      match->members.push_back(m);
+    }
+    return clusters;
+  }
+
+  std::vector<PatchCandidate> planar_patches() const {
+    const std::vector<TriangleContact> contacts = triangle_contacts();
+    std::vector<PatchCandidate> out;
+    for (const PlaneCluster& cluster : plane_clusters(contacts)) {
+      PlanarShape shape;
+      shape.origin = cluster.origin;
+      shape.n = cluster.normal;
+      std::tie(shape.u, shape.v) = plane_basis(cluster.normal);
+      auto to_2d = [&](const Vec3& p) { return Vec2((p - shape.origin).dot(shape.u), (p - shape.origin).dot(shape.v)); };
+
+      std::vector<int> tris_a, tris_b;
+      for (std::size_t m : cluster.members) {
+        tris_a.push_back(contacts[m].a);
+        tris_b.push_back(contacts[m].b);
+      }
+      for (auto* list : {&tris_a, &tris_b}) {
+        std::sort(list->begin(), list->end());
+        list->erase(std::unique(list->begin(), list->end()), list->end());
+      }
+      std::vector<std::vector<Vec2>> polys_a, polys_b;
+      double lo = 0.0, hi = 0.0;  // offsets of the reference triangles from the cluster plane
+      for (int t : tris_a) {
+        std::vector<Vec2> poly;
+        for (int c = 0; c < 3; ++c) {
+          const Vec3 p = ma_.corner(static_cast<std::size_t>(t), c);
+          poly.push_back(to_2d(p));
+          lo = std::min(lo, (p - shape.origin).dot(shape.n));
+          hi = std::max(hi, (p - shape.origin).dot(shape.n));
+        }
+        polys_a.push_back(std::move(poly));
+      }
+      for (int t : tris_b) {
+        ClipPolygon poly;
+        for (int c = 0; c < 3; ++c) {
+          const Vec3 p = mb_.corner(static_cast<std::size_t>(t), c);
+          poly.push_back({to_2d(p), (p - shape.origin).dot(shape.n)});
+        }
+        poly = clip_to_slab(std::move(poly), lo - eps_, hi + eps_);  // tilted faces: the part within eps
+        std::vector<Vec2> flat;
+        for (const auto& q : poly) flat.push_back(q.p);
+        if (flat.size() >= 3) polys_b.push_back(std::move(flat));
+      }
+      for (Polygon2& component : overlap_of_unions(polys_a, polys_b)) {
+        if (component.area <= 1e-6 * eps_ * eps_) continue;
+        PatchCandidate candidate;
+        candidate.order = contacts.size();
+        for (std::size_t m : cluster.members)
+          if (inside_polygon(component, to_2d(contacts[m].piece_centroid))) {
+            candidate.order = m;
+            break;
+          }
+        const double tolerance = 1e-9 * std::sqrt(component.area);
+        component.outer = simplified(component.outer, tolerance);
+        for (auto& hole : component.holes) hole = simplified(hole, tolerance);
+        candidate.patch.kind = Patch::Kind::plane;
+        candidate.patch.normal = shape.n;
+        candidate.patch.area = component.area;
+        shape.polygon = std::move(component);
+        for (const Vec2& p : shape.polygon.outer) candidate.patch.points.push_back(shape.to_3d(p));
+        candidate.shape = shape;
+        out.push_back(std::move(candidate));
+      }
+    }
+    return out;
+  }
+
+  /// Connected components of "closer than eps", numbered by first patch.
+  std::vector<int> regions(const std::vector<PatchCandidate>& patches) const {
+    const std::size_t n = patches.size();
+    std::vector<std::vector<Vec3>> outlines(n);
+    for (std::size_t p = 0; p < n; ++p) outlines[p] = outline_points(patches[p]);
+    std::vector<int> label(n);
+    for (std::size_t p = 0; p < n; ++p) label[p] = static_cast<int>(p);
+    auto near = [&](std::size_t p, std::size_t q) {
+      auto close = [&](std::size_t from, std::size_t to) {
+        return std::any_of(outlines[from].begin(), outlines[from].end(),
+                           [&](const Vec3& x) { return distance_to_patch(patches[to], x) <= eps_; });
+      };
+      return close(p, q) || close(q, p);
+    };
+    for (std::size_t p = 0; p < n; ++p)
+      for (std::size_t q = p + 1; q < n; ++q)
+        if (label[p] != label[q] && near(p, q)) {
+          const int from = std::max(label[p], label[q]), to = std::min(label[p], label[q]);
+          for (int& l : label)
+            if (l == from) l = to;
+        }
+    std::vector<int> region(n), index_of(n, -1);
+    int next = 0;
+    for (std::size_t p = 0; p < n; ++p) {
+      auto& idx = index_of[static_cast<std::size_t>(label[p])];
+      if (idx < 0) idx = next++;
+      region[p] = idx;
+    }
+    return region;
+  }
+
+  const Mesh &ma_, &mb_;
+  const MeshSurface &sa_, &sb_;
+  Vec3 moving_centroid_;
+  double eps_, angle_deg_, cos_tol_;
+  Eigen::AlignedBox3d bbox_a_, bbox_b_;
+  PairContact contact_;
+};
+
+// ---- interference ---------------------------------------------------------------------------
+
+/// Largest depth of either part inside the other (0 when nothing is deeper than eps).
+double interference_depth(const geometry::Part& a, const PartData& da, const geometry::Part& b, const PartData& db,
+                          double eps) {
+  // A point deeper than eps inside a part lies in its bounding box shrunk by eps.
+  const Eigen::AlignedBox3d in_a = grown(a.bbox, -eps).intersection(b.bbox);
+  const Eigen::AlignedBox3d in_b = grown(b.bbox, -eps).intersection(a.bbox);
+  double depth = 0.0;
+  if (!in_a.isEmpty()) depth = da.solid->deepest(b.mesh, in_a, eps);
+  if (!in_b.isEmpty()) depth = std::max(depth, db.solid->deepest(a.mesh, in_b, eps));
+  return depth;
+}
+
+std::string format_mm(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
+struct PairOutcome {
+  std::optional<PairContact> contact;
+  std::optional<RelationFinding> finding;
+};
+
+}  // namespace
+
+double default_tolerance(const geometry::Part& a, const geometry::Part& b) {
+  return 0.005 * std::min(a.bbox.diagonal().norm(), b.bbox.diagonal().norm());
+}
+
+ContactResult find_contacts(const geometry::Assembly& assembly, const ContactOptions& options) {
+  if (options.tolerance && !(*options.tolerance > 0.0))
+    throw InputError("contact tolerance must be positive, got " + format_mm(*options.tolerance) + " mm");
+  if (!(options.parallel_angle_deg > 0.0 && options.parallel_angle_deg < 90.0))
+    throw InputError("parallel angle must be in (0, 90) degrees, got " + format_mm(options.parallel_angle_deg));
+  const auto& parts = assembly.parts;
+  const int n = static_cast<int>(parts.size());
+
+  auto tolerance = [&](int i, int k) {
+    return options.tolerance ? *options.tolerance
+                             : default_tolerance(parts[static_cast<std::size_t>(i)], parts[static_cast<std::size_t>(k)]);
+  };
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<char> involved(parts.size(), 0);
+  for (int i = 0; i < n; ++i)
+    for (int k = i + 1; k < n; ++k) {
+      const double eps = tolerance(i, k);
+      if (!grown(parts[static_cast<std::size_t>(i)].bbox, eps).intersects(parts[static_cast<std::size_t>(k)].bbox))
+        continue;
+      pairs.emplace_back(i, k);
+      involved[static_cast<std::size_t>(i)] = involved[static_cast<std::size_t>(k)] = 1;
+    }
+
+  std::vector<PartData> data(parts.size());
+  tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t p) {
+    if (!involved[p]) return;
+    data[p].surface = analyse_surface(parts[p].mesh, options.parallel_angle_deg);
+    data[p].solid = std::make_unique<SolidQueries>(parts[p].mesh);
+    data[p].centroid = part_centroid(parts[p]);
+  });
+
+  std::vector<PairOutcome> outcomes(pairs.size());
+  tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t q) {
+    const auto [i, k] = pairs[q];
+    const double eps = tolerance(i, k);
+    outcomes[q].contact = PairAnalysis(assembly, data, i, k, eps, options.parallel_angle_deg).run();
+    const auto &a = parts[static_cast<std::size_t>(i)], &b = parts[static_cast<std::size_t>(k)];
+    const double depth = interference_depth(a, data[static_cast<std::size_t>(i)], b, data[static_cast<std::size_t>(k)], eps);
+    if (depth > eps)
+      outcomes[q].finding = RelationFinding{
+          "interference", "parts '" + a.name + "' and '" + b.name + "' interpenetrate by " + format_mm(depth) +
+                              " mm (tolerance " + format_mm(eps) + " mm)"};
+  });
+
+  ContactResult result;
+  for (auto& outcome : outcomes) {
+    if (outcome.contact) result.pairs.push_back(std::move(*outcome.contact));
+    if (outcome.finding) result.findings.push_back(std::move(*outcome.finding));
+  }
+  return result;
+}
+
+PairContact reversed(const PairContact& contact) {
+  PairContact out = contact;
+  std::swap(out.reference, out.moving);
+  for (Patch& patch : out.patches) {
+    if (patch.kind == Patch::Kind::plane) {
+      patch.normal = -patch.normal;
+      std::reverse(patch.points.begin(), patch.points.end());
+    } else {
+      patch.axis = -patch.axis;
+      const double lo = patch.axis_min;
+      patch.axis_min = -patch.axis_max;
+      patch.axis_max = -lo;
+      patch.moving_is_shaft = !patch.moving_is_shaft;
+    }
+  }
+  return out;
+}
+
+}  // namespace asmplan::relations

@@ -1,0 +1,618 @@
+#include "relations/cylinders.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <numbers>
+#include <tuple>
+
+#include "relations/mesh_topology.hpp"
+
+namespace asmplan::relations {
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+/// Edges flatter than this join one facet (a subdivided cylinder facet stays one facet).
+constexpr double kFlatAngle = 0.05 * kDegree;
+/// Coarsest tessellation step still read as a cylinder: a 12-gon (30 degrees); hexagons and
+/// octagons (hex heads, octagonal bars) stay planes.
+constexpr double kMaxFacetAngle = 31.0 * kDegree;
+/// A cylinder facet's normal is perpendicular to the axis up to this angle. Tessellations put
+/// every facet through a generator line, so only export noise (~1e-5 rad) tilts it; the zones of a
+/// UV sphere (tilted by half a band, 2.8 degrees at 32 bands) and cones do not pass.
+constexpr double kMaxTilt = 0.5 * kDegree;
+/// Facet extreme vertices lie on the circle within this fraction of the radius.
+constexpr double kOnCircle = 0.01;
+/// A cylinder facet is a strip parallel to the axis: seen along the axis, all its vertices lie on
+/// its chord within this fraction of the radius. Cones (drafted holes), and the zones of UV spheres
+/// up to 64 x 128 facets, fail it.
+constexpr double kOnChord = 1e-3;
+/// Fraction of the band between a cylinder's lowest and highest vertex its facets must fill.
+constexpr double kBandFill = 0.8;
+/// Sample spacing of cylinder contact patches.
+constexpr double kSampleStep = 5.0 * kDegree;
+
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+
+/// Orthonormal e1, e2 with e1 x e2 = d (d unit).
+std::pair<Vec3, Vec3> perpendicular_basis(const Vec3& d) {
+  const Vec3 helper = std::abs(d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 e1 = helper.cross(d).normalized();
+  return {e1, d.cross(e1)};
+}
+
+struct DisjointSets {
+  std::vector<int> parent;
+  explicit DisjointSets(std::size_t n) : parent(n) {
+    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<int>(i);
+  }
+  int find(int x) {
+    while (parent[static_cast<std::size_t>(x)] != x)
+      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+  }
+};
+
+/// A maximal edge-connected set of triangles with (almost) the same normal.
+struct Facet {
+  Vec3 normal = Vec3::Zero();
+  double area = 0.0;
+  std::vector<int> triangles;
+  std::vector<int> vertices;  ///< mesh vertex indices, one per welded position
+};
+
+struct Facets {
+  std::vector<Facet> facets;
+  std::vector<std::vector<int>> curved_neighbours;  ///< per facet: facets meeting it at 0.05..31 deg
+  std::vector<std::pair<int, int>> curved_joints;   ///< (a, b), a < b, in order of discovery
+};
+
+/// Pairs of triangles sharing an edge (by welded vertex ids), in ascending order.
+std::vector<std::pair<int, int>> edge_neighbours(const geometry::Mesh& mesh, const std::vector<int>& id,
+                                                 const std::vector<Vec3>& normals) {
+  struct Edge {
+    std::uint64_t key;
+    int triangle;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(mesh.triangles.size() * 3);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (normals[t].isZero()) continue;
+    for (int c = 0; c < 3; ++c) {
+      auto a = static_cast<std::uint64_t>(id[static_cast<std::size_t>(mesh.triangles[t][static_cast<std::size_t>(c)])]);
+      auto b = static_cast<std::uint64_t>(id[static_cast<std::size_t>(mesh.triangles[t][static_cast<std::size_t>((c + 1) % 3)])]);
+      if (a == b) continue;
+      if (a > b) std::swap(a, b);
+      edges.push_back({a << 32U | b, static_cast<int>(t)});
+    }
+  }
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& x, const Edge& y) { return x.key != y.key ? x.key < y.key : x.triangle < y.triangle; });
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+    for (std::size_t a = i; a < j; ++a)
+      for (std::size_t b = a + 1; b < j; ++b)
+        if (edges[a].triangle != edges[b].triangle) pairs.emplace_back(edges[a].triangle, edges[b].triangle);
+    i = j;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+
+Facets build_facets(const geometry::Mesh& mesh, const std::vector<Vec3>& normals, const std::vector<double>& areas) {
+  const std::vector<int> id = welded_ids(mesh);
+  const auto neighbours = edge_neighbours(mesh, id, normals);
+  DisjointSets sets(mesh.triangles.size());
+  for (const auto& [a, b] : neighbours)
+    if (angle_between(normals[static_cast<std::size_t>(a)], normals[static_cast<std::size_t>(b)]) < kFlatAngle)
+      sets.unite(a, b);
+
+  Facets out;
+  std::vector<int> facet_of(mesh.triangles.size(), -1);
+  std::vector<int> facet_of_root(mesh.triangles.size(), -1);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (normals[t].isZero()) continue;
+    const auto root = static_cast<std::size_t>(sets.find(static_cast<int>(t)));
+    if (facet_of_root[root] < 0) {
+      facet_of_root[root] = static_cast<int>(out.facets.size());
+      out.facets.emplace_back();
+    }
+    const int f = facet_of_root[root];
+    facet_of[t] = f;
+    Facet& facet = out.facets[static_cast<std::size_t>(f)];
+    facet.triangles.push_back(static_cast<int>(t));
+    facet.normal += areas[t] * normals[t];
+    facet.area += areas[t];
+  }
+  for (Facet& facet : out.facets) {
+    facet.normal.normalize();
+    std::vector<int> seen;
+    for (int t : facet.triangles)
+      for (int v : mesh.triangles[static_cast<std::size_t>(t)]) {
+        if (std::find(seen.begin(), seen.end(), id[static_cast<std::size_t>(v)]) != seen.end()) continue;
+        seen.push_back(id[static_cast<std::size_t>(v)]);
+        facet.vertices.push_back(v);
+      }
+  }
+  out.curved_neighbours.resize(out.facets.size());
+  for (const auto& [a, b] : neighbours) {
+    const int fa = facet_of[static_cast<std::size_t>(a)], fb = facet_of[static_cast<std::size_t>(b)];
+    if (fa == fb) continue;
+    const double angle = angle_between(out.facets[static_cast<std::size_t>(fa)].normal,
+                                       out.facets[static_cast<std::size_t>(fb)].normal);
+    if (angle < kFlatAngle || angle > kMaxFacetAngle) continue;
+    auto& list = out.curved_neighbours[static_cast<std::size_t>(fa)];
+    if (std::find(list.begin(), list.end(), fb) != list.end()) continue;
+    list.push_back(fb);
+    out.curved_neighbours[static_cast<std::size_t>(fb)].push_back(fa);
+    out.curved_joints.emplace_back(std::min(fa, fb), std::max(fa, fb));
+  }
+  return out;
+}
+
+/// Algebraic (Kasa) least-squares circle, in centred and scaled coordinates for conditioning;
+/// nullopt for fewer than three points or (nearly) collinear ones.
+std::optional<std::pair<Vec2, double>> fit_circle(const std::vector<Vec2>& points) {
+  if (points.size() < 3) return std::nullopt;
+  Vec2 mean = Vec2::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  double scale = 0.0;
+  for (const auto& p : points) scale += (p - mean).squaredNorm();
+  scale = std::sqrt(scale / static_cast<double>(points.size()));
+  if (!(scale > 0.0)) return std::nullopt;
+  Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (const auto& p : points) {
+    const Vec2 q = (p - mean) / scale;
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    normal_matrix += row * row.transpose();
+    rhs -= row * q.squaredNorm();
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::Matrix3d> qr(normal_matrix);
+  if (qr.rank() < 3) return std::nullopt;
+  const Eigen::Vector3d x = qr.solve(rhs);
+  const Vec2 centre(-x[0] / 2.0, -x[1] / 2.0);
+  const double r2 = centre.squaredNorm() - x[2];
+  if (!(r2 > 0.0) || !std::isfinite(r2)) return std::nullopt;
+  const double r = std::sqrt(r2);
+  if (r > 1e4) return std::nullopt;  // radius 10^4 times the point spread: no curvature to speak of
+  return std::pair{mean + scale * centre, scale * r};
+}
+
+/// A cylinder hypothesis: axis through `origin` along `d`, circle in the (e1, e2) plane.
+struct Model {
+  Vec3 origin, d, e1, e2;
+  Vec2 centre = Vec2::Zero();
+  double radius = 0.0;
+  int side = 1;  ///< +1 convex (shaft), -1 concave (hole)
+
+  void set_axis(const Vec3& axis) {
+    d = axis.normalized();
+    std::tie(e1, e2) = perpendicular_basis(d);
+  }
+  [[nodiscard]] Vec2 project(const Vec3& p) const { return {(p - origin).dot(e1), (p - origin).dot(e2)}; }
+};
+
+class CylinderFinder {
+ public:
+  CylinderFinder(const geometry::Mesh& mesh, const Facets& facets, double parallel_angle)
+      : mesh_(mesh), facets_(facets), sin_tilt_(std::sin(std::min(parallel_angle, kMaxTilt))), cos_tol_(std::cos(parallel_angle)),
+        assigned_(facets.facets.size(), false) {}
+
+  std::vector<CylinderSurface> run() {
+    std::vector<CylinderSurface> out;
+    for (const auto& [a, b] : facets_.curved_joints) {
+      if (assigned_[static_cast<std::size_t>(a)] || assigned_[static_cast<std::size_t>(b)]) continue;
+      auto model = seed_model(a, b);
+      if (!model) continue;
+      std::vector<int> grown = grow({a, b}, *model);
+      if (!refit(grown, *model)) continue;
+      grown = grow({a, b}, *model);
+      if (grown.size() < 3 || !refit(grown, *model) || !fills_band(grown, *model) || doubly_curved(grown, *model))
+        continue;
+      for (int f : grown) assigned_[static_cast<std::size_t>(f)] = true;
+      out.push_back(surface(grown, *model));
+    }
+    return out;
+  }
+
+ private:
+  [[nodiscard]] const Facet& facet(int f) const { return facets_.facets[static_cast<std::size_t>(f)]; }
+  [[nodiscard]] const Vec3& vertex(int v) const { return mesh_.vertices[static_cast<std::size_t>(v)]; }
+
+  /// The facet's two extreme vertices along its width (the chord ends on the circle), projected.
+  [[nodiscard]] std::optional<std::pair<Vec2, Vec2>> chord(const Facet& f, const Model& m) const {
+    Vec2 n(f.normal.dot(m.e1), f.normal.dot(m.e2));
+    if (n.norm() < 0.5) return std::nullopt;
+    n.normalize();
+    const Vec2 tangent(-n.y(), n.x());
+    Vec2 lo = m.project(vertex(f.vertices.front())), hi = lo;
+    for (int v : f.vertices) {
+      const Vec2 p = m.project(vertex(v));
+      if (p.dot(tangent) < lo.dot(tangent)) lo = p;
+      if (p.dot(tangent) > hi.dot(tangent)) hi = p;
+    }
+    return std::pair{lo, hi};
+  }
+
+  [[nodiscard]] bool fits(int f, const Model& m) const {
+    const Facet& fa = facet(f);
+    if (std::abs(fa.normal.dot(m.d)) > sin_tilt_) return false;
+    const auto ends = chord(fa, m);
+    if (!ends) return false;
+    const double r = m.radius, tol = kOnCircle * r;
+    const auto& [lo, hi] = *ends;
+    if (std::abs((lo - m.centre).norm() - r) > tol || std::abs((hi - m.centre).norm() - r) > tol) return false;
+    const double half_chord = 0.5 * (hi - lo).norm();
+    if (half_chord > r * std::sin(0.5 * kMaxFacetAngle) + tol) return false;
+    const double sagitta = r - std::sqrt(std::max(0.0, r * r - half_chord * half_chord));
+    const Vec2 n = Vec2(fa.normal.dot(m.e1), fa.normal.dot(m.e2)).normalized();
+    for (int v : fa.vertices) {
+      const Vec2 p = m.project(vertex(v));
+      const double rho = (p - m.centre).norm();
+      if (rho > r + tol || rho < r - sagitta - tol) return false;
+      if (std::abs((p - lo).dot(n)) > kOnChord * r) return false;
+    }
+    const Vec2 radial = 0.5 * (lo + hi) - m.centre;
+    if (radial.norm() <= 0.0) return false;
+    const double along = n.dot(radial.normalized());
+    return std::abs(along) >= cos_tol_ && (along > 0 ? 1 : -1) == m.side;
+  }
+
+  [[nodiscard]] std::optional<Model> seed_model(int a, int b) const {
+    const Vec3 axis = facet(a).normal.cross(facet(b).normal);
+    if (axis.norm() <= 0.0) return std::nullopt;
+    Model m;
+    m.origin = vertex(facet(a).vertices.front());
+    m.set_axis(axis);
+    std::vector<Vec2> points;
+    for (int f : {a, b}) {
+      const auto ends = chord(facet(f), m);
+      if (!ends) return std::nullopt;
+      points.push_back(ends->first);
+      points.push_back(ends->second);
+    }
+    const auto circle = fit_circle(points);
+    if (!circle) return std::nullopt;
+    std::tie(m.centre, m.radius) = *circle;
+    const Vec2 n(facet(a).normal.dot(m.e1), facet(a).normal.dot(m.e2));
+    m.side = n.dot(0.5 * (points[0] + points[1]) - m.centre) > 0 ? 1 : -1;
+    if (!fits(a, m) || !fits(b, m)) return std::nullopt;
+    return m;
+  }
+
+  /// Breadth-first growth over curved joints from the seeds, keeping facets that fit the model.
+  [[nodiscard]] std::vector<int> grow(const std::vector<int>& seeds, const Model& m) const {
+    std::vector<int> members;
+    std::vector<char> visited(facets_.facets.size(), 0);
+    std::deque<int> queue;
+    for (int s : seeds) {
+      if (!fits(s, m)) continue;
+      visited[static_cast<std::size_t>(s)] = 1;
+      queue.push_back(s);
+    }
+    while (!queue.empty()) {
+      const int f = queue.front();
+      queue.pop_front();
+      members.push_back(f);
+      for (int g : facets_.curved_neighbours[static_cast<std::size_t>(f)]) {
+        if (visited[static_cast<std::size_t>(g)] || assigned_[static_cast<std::size_t>(g)]) continue;
+        visited[static_cast<std::size_t>(g)] = 1;
+        if (fits(g, m)) queue.push_back(g);
+      }
+    }
+    std::sort(members.begin(), members.end());
+    return members;
+  }
+
+  /// Axis from the normals (smallest eigenvector of sum a n n^T, when well separated), circle from
+  /// the chord ends of all members.
+  bool refit(const std::vector<int>& members, Model& m) const {
+    if (members.size() < 2) return false;
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (int f : members) scatter += facet(f).area * facet(f).normal * facet(f).normal.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+    if (eigen.info() == Eigen::Success && eigen.eigenvalues()[0] <= 0.01 * eigen.eigenvalues()[1]) {
+      Vec3 axis = eigen.eigenvectors().col(0);
+      if (axis.dot(m.d) < 0) axis = -axis;
+      if (axis.dot(m.d) >= cos_tol_) m.set_axis(axis);
+    }
+    std::vector<Vec2> points;
+    for (int f : members) {
+      const auto ends = chord(facet(f), m);
+      if (!ends) return false;
+      points.push_back(ends->first);
+      points.push_back(ends->second);
+    }
+    const auto circle = fit_circle(points);
+    if (!circle) return false;
+    std::tie(m.centre, m.radius) = *circle;
+    return true;
+  }
+
+  /// A cylinder's facets are strips spanning (nearly) the same axial range, so together they fill
+  /// the band between the lowest and highest vertex. A meridian of a sphere passes every other
+  /// test (seen along the tangent of a parallel it is a circle of facets parallel to that line)
+  /// but its facets narrow towards the poles and fill about 2 / pi of its band.
+  [[nodiscard]] bool fills_band(const std::vector<int>& members, const Model& m) const {
+    double area = 0.0, chords = 0.0;
+    double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+    for (int f : members) {
+      const auto ends = chord(facet(f), m);
+      if (!ends) return false;
+      area += facet(f).area;
+      chords += (ends->second - ends->first).norm();
+      for (int v : facet(f).vertices) {
+        const double t = (vertex(v) - m.origin).dot(m.d);
+        t_min = std::min(t_min, t);
+        t_max = std::max(t_max, t);
+      }
+    }
+    return area >= kBandFill * chords * (t_max - t_min);
+  }
+
+  [[nodiscard]] Vec3 centre_of(int f) const {
+    Vec3 c = Vec3::Zero();
+    for (int v : facet(f).vertices) c += vertex(v);
+    return c / static_cast<double>(facet(f).vertices.size());
+  }
+
+  /// A strip of a sphere or torus between two meridians is a circle of facets parallel to one
+  /// direction too, but it keeps curving across its rims: the facets beyond both rims tilt away
+  /// from the axis like the circle itself (meridional radius above r / 4). Such a candidate, shorter
+  /// than its radius, is not a cylinder; a pin with domed ends is longer.
+  [[nodiscard]] bool doubly_curved(const std::vector<int>& members, const Model& m) const {
+    double both = 0.0, total = 0.0, t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+    for (int f : members) {
+      total += facet(f).area;
+      const Vec3 c = centre_of(f);
+      bool above = false, below = false;
+      for (int g : facets_.curved_neighbours[static_cast<std::size_t>(f)]) {
+        if (std::binary_search(members.begin(), members.end(), g)) continue;
+        const double tilt = std::asin(std::min(1.0, std::abs(facet(g).normal.dot(m.d))));
+        if (tilt <= kMaxTilt) continue;
+        const double axial = (centre_of(g) - c).dot(m.d);
+        if (std::abs(axial) / tilt <= 0.25 * m.radius) continue;
+        (axial > 0 ? above : below) = true;
+      }
+      if (above && below) both += facet(f).area;
+      for (int v : facet(f).vertices) {
+        const double t = (vertex(v) - m.origin).dot(m.d);
+        t_min = std::min(t_min, t);
+        t_max = std::max(t_max, t);
+      }
+    }
+    return both > 0.5 * total && t_max - t_min < m.radius;
+  }
+
+  [[nodiscard]] CylinderSurface surface(const std::vector<int>& members, const Model& m) const {
+    CylinderSurface s;
+    s.axis = m.d;
+    s.radius = m.radius;
+    s.convex = m.side > 0;
+    double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+    for (int f : members) {
+      s.triangles.insert(s.triangles.end(), facet(f).triangles.begin(), facet(f).triangles.end());
+      for (int v : facet(f).vertices) {
+        const double t = (vertex(v) - m.origin).dot(m.d);
+        t_min = std::min(t_min, t);
+        t_max = std::max(t_max, t);
+      }
+    }
+    std::sort(s.triangles.begin(), s.triangles.end());
+    const double t_mid = 0.5 * (t_min + t_max);
+    s.axis_point = m.origin + m.centre.x() * m.e1 + m.centre.y() * m.e2 + t_mid * m.d;
+    s.axis_min = t_min - t_mid;
+    s.axis_max = t_max - t_mid;
+    return s;
+  }
+
+  const geometry::Mesh& mesh_;
+  const Facets& facets_;
+  double sin_tilt_, cos_tol_;
+  std::vector<bool> assigned_;
+};
+
+// ---- angular intervals on [0, 2 pi] -------------------------------------------------------------
+
+using Intervals = std::vector<std::pair<double, double>>;  ///< sorted, disjoint, within [0, 2 pi]
+
+Intervals merged_intervals(Intervals pieces) {
+  std::sort(pieces.begin(), pieces.end());
+  Intervals out;
+  for (const auto& piece : pieces) {
+    if (!out.empty() && piece.first <= out.back().second + 1e-9)
+      out.back().second = std::max(out.back().second, piece.second);
+    else
+      out.push_back(piece);
+  }
+  return out;
+}
+
+Intervals intersected(const Intervals& a, const Intervals& b) {
+  Intervals out;
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const double lo = std::max(a[i].first, b[j].first), hi = std::min(a[i].second, b[j].second);
+    if (hi > lo) out.emplace_back(lo, hi);
+    (a[i].second < b[j].second) ? ++i : ++j;
+  }
+  return out;
+}
+
+double measure(const Intervals& intervals) {
+  double total = 0.0;
+  for (const auto& [lo, hi] : intervals) total += hi - lo;
+  return total;
+}
+
+/// A frame about an axis for angles and axial coordinates.
+struct AxisFrame {
+  Vec3 point, d, e1, e2;
+  [[nodiscard]] double axial(const Vec3& p) const { return (p - point).dot(d); }
+  /// Angle in [0, 2 pi), or nullopt on the axis.
+  [[nodiscard]] std::optional<double> angle(const Vec3& p) const {
+    const Vec3 q = p - point;
+    const double x = q.dot(e1), y = q.dot(e2);
+    if (x == 0.0 && y == 0.0) return std::nullopt;
+    const double a = std::atan2(y, x);
+    return a < 0 ? a + kTwoPi : a;
+  }
+};
+
+/// Union of the angular spans of the surface's triangles that overlap [lo, hi] axially.
+Intervals angular_cover(const CylinderSurface& s, const geometry::Mesh& mesh, const AxisFrame& frame, double lo,
+                        double hi) {
+  Intervals pieces;
+  const double slack = 1e-9 * (hi - lo);
+  for (int t : s.triangles) {
+    std::array<double, 3> angles{};
+    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo;
+    bool ok = true;
+    for (int c = 0; c < 3; ++c) {
+      const Vec3& p = mesh.corner(static_cast<std::size_t>(t), c);
+      const auto a = frame.angle(p);
+      if (!a) ok = false;
+      angles[static_cast<std::size_t>(c)] = a.value_or(0.0);
+      t_lo = std::min(t_lo, frame.axial(p));
+      t_hi = std::max(t_hi, frame.axial(p));
+    }
+    if (!ok || t_hi <= lo + slack || t_lo >= hi - slack) continue;
+    std::sort(angles.begin(), angles.end());
+    // The triangle covers the circle except its largest angular gap.
+    const std::array<double, 3> gaps = {angles[1] - angles[0], angles[2] - angles[1], angles[0] + kTwoPi - angles[2]};
+    const auto largest = static_cast<std::size_t>(std::max_element(gaps.begin(), gaps.end()) - gaps.begin());
+    const double begin = angles[(largest + 1) % 3], span = kTwoPi - gaps[largest];
+    if (span > std::numbers::pi) continue;  // not a facet of this surface
+    if (begin + span <= kTwoPi) {
+      pieces.emplace_back(begin, begin + span);
+    } else {
+      pieces.emplace_back(begin, kTwoPi);
+      pieces.emplace_back(0.0, begin + span - kTwoPi);
+    }
+  }
+  return merged_intervals(std::move(pieces));
+}
+
+std::vector<double> sample_angles(const Intervals& cover, bool full) {
+  std::vector<double> angles;
+  if (full) {
+    const int n = static_cast<int>(std::ceil(kTwoPi / kSampleStep));
+    for (int i = 0; i < n; ++i) angles.push_back(kTwoPi * i / n);
+    return angles;
+  }
+  Intervals arcs = cover;
+  if (arcs.size() > 1 && arcs.front().first <= 1e-9 && arcs.back().second >= kTwoPi - 1e-9) {
+    arcs.front().first = arcs.back().first - kTwoPi;  // one arc across angle 0, sampled symmetrically
+    arcs.pop_back();
+  }
+  for (const auto& [lo, hi] : arcs) {
+    const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / kSampleStep)));
+    for (int i = 0; i <= n; ++i) angles.push_back(lo + (hi - lo) * i / n);
+  }
+  return angles;
+}
+
+}  // namespace
+
+MeshSurface analyse_surface(const geometry::Mesh& mesh, double parallel_angle_deg) {
+  MeshSurface out;
+  const std::size_t n = mesh.triangles.size();
+  out.normals.assign(n, Vec3::Zero());
+  out.areas.assign(n, 0.0);
+  out.cylinder_of.assign(n, -1);
+  const double diagonal = geometry::bounding_box(mesh).diagonal().norm();
+  const double min_area = 1e-12 * diagonal * diagonal;
+  for (std::size_t t = 0; t < n; ++t) {
+    const Vec3 scaled = geometry::triangle_normal_scaled(mesh, t);
+    out.areas[t] = 0.5 * scaled.norm();
+    if (out.areas[t] > min_area) out.normals[t] = scaled.normalized();
+  }
+  const Facets facets = build_facets(mesh, out.normals, out.areas);
+  out.cylinders = CylinderFinder(mesh, facets, parallel_angle_deg * kDegree).run();
+  for (std::size_t c = 0; c < out.cylinders.size(); ++c)
+    for (int t : out.cylinders[c].triangles) out.cylinder_of[static_cast<std::size_t>(t)] = static_cast<int>(c);
+  return out;
+}
+
+std::optional<Patch> cylinder_contact(const CylinderSurface& reference, const geometry::Mesh& reference_mesh,
+                                      const CylinderSurface& moving, const geometry::Mesh& moving_mesh, double eps,
+                                      double parallel_angle_deg) {
+  if (reference.convex == moving.convex) return std::nullopt;
+  const bool moving_is_shaft = moving.convex;
+  const CylinderSurface& hole = moving_is_shaft ? reference : moving;
+  const CylinderSurface& shaft = moving_is_shaft ? moving : reference;
+  const geometry::Mesh& hole_mesh = moving_is_shaft ? reference_mesh : moving_mesh;
+  const geometry::Mesh& shaft_mesh = moving_is_shaft ? moving_mesh : reference_mesh;
+
+  const double cos_axes = hole.axis.dot(shaft.axis);
+  if (std::abs(cos_axes) < std::cos(parallel_angle_deg * kDegree)) return std::nullopt;
+  if (std::abs(hole.radius - shaft.radius) > eps) return std::nullopt;
+
+  AxisFrame frame{hole.axis_point, hole.axis, Vec3::Zero(), Vec3::Zero()};
+  std::tie(frame.e1, frame.e2) = perpendicular_basis(hole.axis);
+  const double shaft_centre = frame.axial(shaft.axis_point);
+  const double s0 = shaft_centre + (cos_axes > 0 ? shaft.axis_min : -shaft.axis_max);
+  const double s1 = shaft_centre + (cos_axes > 0 ? shaft.axis_max : -shaft.axis_min);
+  const double lo = std::max(hole.axis_min, s0), hi = std::min(hole.axis_max, s1);
+  if (!(hi > lo)) return std::nullopt;
+
+  // The shaft's axis must stay within eps of the hole's over the common length.
+  for (double t : {lo, hi}) {
+    const Vec3 on_shaft_axis = shaft.axis_point + shaft.axis * ((t - shaft_centre) / cos_axes);
+    const Vec3 offset = on_shaft_axis - frame.point;
+    if ((offset - offset.dot(frame.d) * frame.d).norm() > eps) return std::nullopt;
+  }
+
+  const Intervals cover = intersected(angular_cover(hole, hole_mesh, frame, lo, hi),
+                                      angular_cover(shaft, shaft_mesh, frame, lo, hi));
+  double extent = measure(cover);
+  if (!(extent > 1e-9)) return std::nullopt;
+  const bool full = extent >= kTwoPi - 1e-7;
+  if (full) extent = kTwoPi;
+
+  Patch patch;
+  patch.kind = Patch::Kind::cylinder;
+  patch.axis = frame.d;
+  patch.axis_point = frame.point + frame.d * (0.5 * (lo + hi));
+  patch.axis_min = -0.5 * (hi - lo);
+  patch.axis_max = 0.5 * (hi - lo);
+  patch.radius = 0.5 * (hole.radius + shaft.radius);
+  patch.moving_is_shaft = moving_is_shaft;
+  patch.angular_extent = extent;
+  patch.area = extent * patch.radius * (hi - lo);
+  for (double t : {patch.axis_min, patch.axis_max})
+    for (double a : sample_angles(cover, full))
+      patch.points.push_back(patch.axis_point + t * frame.d +
+                             patch.radius * (std::cos(a) * frame.e1 + std::sin(a) * frame.e2));
+  return patch;
+}
+
+double distance_to_cylinder_band(const Patch& cylinder, const Eigen::Vector3d& p) {
+  const Vec3 q = p - cylinder.axis_point;
+  const double t = q.dot(cylinder.axis);
+  const double rho = (q - t * cylinder.axis).norm();
+  const double outside = std::max({0.0, cylinder.axis_min - t, t - cylinder.axis_max});
+  return std::hypot(rho - cylinder.radius, outside);
+}
+
+}  // namespace asmplan::relations

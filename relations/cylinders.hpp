@@ -1,0 +1,75 @@
+#pragma once
+/// Per-part surface analysis and cylinder-in-cylinder contacts. SPEC 3.2: "a cylindrical region
+/// (shaft in hole, recognised as a cylinder, not as its facets)"; a 96-gon hole and a 40-gon peg
+/// must make one cylindrical contact even though no two of their facets are parallel.
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "geometry/mesh.hpp"
+#include "relations/relation_set.hpp"
+
+namespace asmplan::relations {
+
+/// A tessellated cylindrical surface of one part (full ring or partial arc).
+struct CylinderSurface {
+  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();  ///< on the axis, mid-way along the surface
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();       ///< unit; its sign carries no meaning
+  double radius = 0.0;                   ///< circle through the tessellation vertices, mm
+  double axis_min = 0.0, axis_max = 0.0; ///< extent along `axis` from `axis_point`, mm
+  bool convex = true;                    ///< true: a shaft (normals leave the axis); false: a hole
+  std::vector<int> triangles;            ///< indices into the part's mesh, ascending
+};
+
+/// What the contact search needs to know about each triangle of a part.
+struct MeshSurface {
+  std::vector<Eigen::Vector3d> normals;  ///< unit outward normal per triangle; zero when degenerate
+  std::vector<double> areas;             ///< per triangle, mm^2
+  std::vector<CylinderSurface> cylinders;
+  std::vector<int> cylinder_of;          ///< per triangle: index into `cylinders`, or -1
+};
+
+/**
+ * Normals, areas and the cylindrical surfaces of a closed mesh.
+ *
+ * Method: vertices are welded by exact position; edge-adjacent triangles whose normals differ by
+ * less than 0.05 degrees form flat facets. Two facets meeting at 0.05..31 degrees are a candidate
+ * curved joint (31 degrees admits a 12-gon; a hexagon or octagon stays a prism of planes). From each
+ * joint, a cylinder is hypothesised (axis = cross product of the two facet normals, circle through
+ * the facets' extreme vertices) and grown over neighbouring facets whose normals are perpendicular
+ * to the axis within 0.5 degrees (or `parallel_angle_deg` if smaller) and radial within
+ * `parallel_angle_deg`, whose extreme vertices lie on the circle
+ * within 1 % of the radius, whose inner vertices (subdivision points) lie no deeper than the
+ * facet's sagitta, and whose vertices all project onto the facet's chord within 0.1 % of the radius
+ * (the facet is a strip parallel to the axis: rejects cones and sphere zones); then axis (smallest eigenvector of the area-weighted sum of n n^T) and circle
+ * (algebraic least squares) are refitted and the growth repeated. Three facets or more that fill
+ * at least 80 % of the band between their lowest and highest vertex (cylinder facets span the same
+ * axial range; a sphere's meridian, which passes the other tests, fills 2 / pi) and that are not a
+ * short strip of a doubly curved surface (facets beyond both rims tilting away from the axis with
+ * a meridional radius above r / 4, length below r: sphere and torus zones) make a cylinder. Fillets become partial cylinders of their own; cones, spheres and tori fail the
+ * perpendicular-normal or on-circle tests.
+ */
+MeshSurface analyse_surface(const geometry::Mesh& mesh, double parallel_angle_deg = 5.0);
+
+/**
+ * The cylindrical contact between a surface of the reference part and one of the moving part, or
+ * nullopt when they are not a shaft in a hole within `eps`.
+ *
+ * Conditions: one convex and one concave surface; axes parallel within `parallel_angle_deg`; the
+ * shaft's axis within `eps` of the hole's over the common length; |r_hole - r_shaft| <= eps; a
+ * positive common length and a positive common angle (the angular intervals of both surfaces'
+ * triangles about the hole's axis, intersected).
+ * The patch: axis = the hole's axis, axis_point at the middle of the common length, axis_min/max
+ * = -+ half of it, radius = mean of both radii, angular_extent = common angle (2 pi for a full
+ * ring), area = angle * radius * length, moving_is_shaft, and points sampled on the contact surface
+ * every 5 degrees or closer at both ends of the common length. `normal` stays zero.
+ */
+std::optional<Patch> cylinder_contact(const CylinderSurface& reference, const geometry::Mesh& reference_mesh,
+                                      const CylinderSurface& moving, const geometry::Mesh& moving_mesh,
+                                      double eps, double parallel_angle_deg = 5.0);
+
+/// Distance from `p` to the cylinder patch's surface band (radius, [axis_min, axis_max]), ignoring
+/// its angular extent.
+double distance_to_cylinder_band(const Patch& cylinder, const Eigen::Vector3d& p);
+
+}  // namespace asmplan::relations

@@ -1,0 +1,149 @@
+#include "relations/interference.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "geometry/ray_scene.hpp"
+#include "relations/mesh_topology.hpp"
+
+namespace asmplan::relations {
+
+namespace {
+
+/// Crossings followed along one edge before giving up (no CAD part is crossed more often).
+constexpr int kMaxCrossings = 256;
+/// Barycentric weight below which the nearest point counts as lying on an edge or vertex.
+constexpr double kOnBoundary = 1e-7;
+
+std::uint64_t edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return static_cast<std::uint64_t>(a) << 32U | static_cast<std::uint32_t>(b);
+}
+
+}  // namespace
+
+struct SolidQueries::Impl {
+  geometry::Mesh mesh;
+  geometry::RayScene scene;
+  /// Angle-weighted pseudonormals (Baerentzen & Aanaes, IEEE TVCG 2005) per triangle: of its
+  /// corners and of its edges (edge c runs from corner c to corner c + 1). For a closed surface,
+  /// p is inside iff (p - q) . n < 0 with q the nearest point and n the pseudonormal of the face,
+  /// edge or vertex q lies on.
+  std::vector<std::array<Eigen::Vector3d, 3>> corner_normals, edge_normals;
+
+  explicit Impl(const geometry::Mesh& m) : mesh(m), scene(mesh) {
+    const std::vector<int> id = welded_ids(mesh);
+    const std::size_t n = mesh.triangles.size();
+    std::vector<Eigen::Vector3d> vertex_sum(mesh.vertices.size(), Eigen::Vector3d::Zero());
+    std::unordered_map<std::uint64_t, Eigen::Vector3d> edge_sum;
+    std::vector<Eigen::Vector3d> face(n);
+    auto corner_id = [&](std::size_t t, std::size_t c) {
+      return id[static_cast<std::size_t>(mesh.triangles[t][c % 3])];
+    };
+    for (std::size_t t = 0; t < n; ++t) {
+      face[t] = geometry::triangle_normal_scaled(mesh, t).normalized();
+      if (!face[t].allFinite()) face[t].setZero();
+      for (std::size_t c = 0; c < 3; ++c) {
+        const Eigen::Vector3d p = mesh.corner(t, static_cast<int>(c));
+        const Eigen::Vector3d u = mesh.corner(t, static_cast<int>((c + 1) % 3)) - p;
+        const Eigen::Vector3d w = mesh.corner(t, static_cast<int>((c + 2) % 3)) - p;
+        const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
+        vertex_sum[static_cast<std::size_t>(corner_id(t, c))] += angle * face[t];
+        auto [it, fresh] = edge_sum.try_emplace(edge_key(corner_id(t, c), corner_id(t, c + 1)), face[t]);
+        if (!fresh) it->second += face[t];
+      }
+    }
+    corner_normals.resize(n);
+    edge_normals.resize(n);
+    for (std::size_t t = 0; t < n; ++t)
+      for (std::size_t c = 0; c < 3; ++c) {
+        corner_normals[t][c] = vertex_sum[static_cast<std::size_t>(corner_id(t, c))];
+        edge_normals[t][c] = edge_sum[edge_key(corner_id(t, c), corner_id(t, c + 1))];
+      }
+  }
+
+  /// Parameters t in (t_near, t_far] where the ray meets the surface, in order; one per place
+  /// (triangles meeting at an edge count once).
+  void crossings(geometry::Ray ray, std::vector<double>& out) const {
+    out.clear();
+    const double step = 4.0 * scene.accuracy(ray.origin) / ray.direction.norm();
+    for (int i = 0; i < kMaxCrossings; ++i) {
+      const geometry::RayHit hit = scene.closest_hit(ray);
+      if (!hit.hit) return;
+      // The double refinement may move t slightly outside [t_near, t_far]; keep the sequence monotone.
+      const double t = std::clamp(hit.t, ray.t_near, ray.t_far);
+      out.push_back(t);
+      ray.t_near = t + step;
+      if (ray.t_near > ray.t_far) return;
+    }
+  }
+
+  /// The pseudonormal at q, the nearest point of triangle t.
+  [[nodiscard]] Eigen::Vector3d pseudonormal(std::size_t t, const Eigen::Vector3d& q) const {
+    const Eigen::Vector3d a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double area2 = n.squaredNorm();
+    const std::array<double, 3> w = {(b - q).cross(c - q).dot(n) / area2, (c - q).cross(a - q).dot(n) / area2,
+                                     (a - q).cross(b - q).dot(n) / area2};
+    std::array<bool, 3> zero{};
+    int zeros = 0;
+    for (std::size_t k = 0; k < 3; ++k) zeros += (zero[k] = w[k] < kOnBoundary) ? 1 : 0;
+    if (zeros == 0) return n;
+    if (zeros == 1) {  // on the edge opposite the zero-weight corner k: from corner k + 1 to k + 2
+      const std::size_t k = zero[0] ? 0 : zero[1] ? 1 : 2;
+      return edge_normals[t][(k + 1) % 3];
+    }
+    const std::size_t k = !zero[0] ? 0 : !zero[1] ? 1 : 2;  // at the corner that keeps the weight
+    return corner_normals[t][k];
+  }
+};
+
+SolidQueries::SolidQueries(const geometry::Mesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
+SolidQueries::~SolidQueries() = default;
+SolidQueries::SolidQueries(SolidQueries&&) noexcept = default;
+SolidQueries& SolidQueries::operator=(SolidQueries&&) noexcept = default;
+
+double SolidQueries::depth(const Eigen::Vector3d& p, double threshold) const {
+  if (impl_->mesh.empty() || impl_->scene.closest_point(p, threshold).found()) return 0.0;
+  const geometry::ClosestPoint nearest = impl_->scene.closest_point(p);
+  if (!nearest.found()) return 0.0;
+  const Eigen::Vector3d n = impl_->pseudonormal(static_cast<std::size_t>(nearest.triangle), nearest.point);
+  return (p - nearest.point).dot(n) < 0.0 ? nearest.distance : 0.0;
+}
+
+double SolidQueries::deepest(const geometry::Mesh& other, const Eigen::AlignedBox3d& region, double threshold) const {
+  double deepest = 0.0;
+  auto probe = [&](const Eigen::Vector3d& p) {
+    if (region.contains(p)) deepest = std::max(deepest, depth(p, std::max(threshold, deepest)));
+  };
+  for (const auto& v : other.vertices) probe(v);
+
+  std::vector<std::pair<int, int>> edges;
+  for (const auto& t : other.triangles)
+    for (std::size_t c = 0; c < 3; ++c) edges.emplace_back(std::minmax(t[c], t[(c + 1) % 3]));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<double> cuts;
+  for (const auto& [i, j] : edges) {
+    const Eigen::Vector3d& a = other.vertices[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d& b = other.vertices[static_cast<std::size_t>(j)];
+    Eigen::AlignedBox3d box(a);
+    box.extend(b);
+    if (!box.intersects(region) || a == b) continue;
+    const geometry::Ray edge{a, b - a, 0.0, 1.0};
+    if (!impl_->scene.any_hit(edge)) continue;
+    impl_->crossings(edge, cuts);
+    cuts.insert(cuts.begin(), 0.0);
+    cuts.push_back(1.0);
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+      if (cuts[k + 1] > cuts[k]) probe(a + (0.5 * (cuts[k] + cuts[k + 1])) * (b - a));
+  }
+  return deepest;
+}
+
+}  // namespace asmplan::relations

@@ -1,0 +1,145 @@
+#include "relations/cylinders.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "contact_fixtures.hpp"
+#include "geometry/primitives.hpp"
+
+namespace asmplan::relations {
+namespace {
+
+using testing::cradle;
+using testing::placements;
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(AnalyseSurface, PegIsOneConvexCylinderAtAnyPose) {
+  for (const auto& placement : placements()) {
+    const geometry::Mesh peg = placement.apply(geometry::cylinder(5.0, -5.0, 20.0, 40));
+    const MeshSurface surface = analyse_surface(peg);
+    ASSERT_EQ(surface.cylinders.size(), 1U) << placement.describe();
+    const CylinderSurface& c = surface.cylinders[0];
+    EXPECT_TRUE(c.convex);
+    EXPECT_NEAR(c.radius, 5.0 * placement.scale, 1e-9 * placement.scale);
+    EXPECT_NEAR(std::abs(c.axis.dot(placement.rotation.col(2))), 1.0, 1e-12);
+    EXPECT_NEAR(c.axis_max - c.axis_min, 25.0 * placement.scale, 1e-9 * placement.scale);
+    const Eigen::Vector3d centre = placement.point({0.0, 0.0, 7.5});
+    EXPECT_NEAR((c.axis_point - centre).norm(), 0.0, 1e-9 * placement.scale);
+    EXPECT_EQ(c.triangles.size(), 80U);  // the side quads; caps are planes
+    for (int t : c.triangles) EXPECT_EQ(surface.cylinder_of[static_cast<std::size_t>(t)], 0);
+  }
+}
+
+TEST(AnalyseSurface, TubeHasAConcaveHoleAndAConvexOutside) {
+  const MeshSurface surface = analyse_surface(geometry::tube(5.0, 15.0, 0.0, 10.0, 96));
+  ASSERT_EQ(surface.cylinders.size(), 2U);
+  int holes = 0;
+  for (const auto& c : surface.cylinders) {
+    if (!c.convex) {
+      ++holes;
+      EXPECT_NEAR(c.radius, 5.0, 1e-9);
+    } else {
+      EXPECT_NEAR(c.radius, 15.0, 1e-9);
+    }
+  }
+  EXPECT_EQ(holes, 1);
+}
+
+TEST(AnalyseSurface, PrismsBoxesSpheresAndConesAreNotCylinders) {
+  EXPECT_TRUE(analyse_surface(testing::box(0, 0, 0, 1, 2, 3)).cylinders.empty());
+  EXPECT_TRUE(analyse_surface(geometry::cylinder(5.0, 0.0, 10.0, 6)).cylinders.empty());  // hex bar
+  EXPECT_TRUE(analyse_surface(geometry::cylinder(5.0, 0.0, 10.0, 8)).cylinders.empty());  // octagon
+  EXPECT_EQ(analyse_surface(geometry::cylinder(5.0, 0.0, 10.0, 12)).cylinders.size(), 1U);
+  EXPECT_TRUE(analyse_surface(geometry::sphere({0, 0, 0}, 10.0, 32, 64)).cylinders.empty());
+  // A cone: a cylinder whose top ring is shrunk to 80 %.
+  geometry::Mesh cone = geometry::cylinder(5.0, 0.0, 10.0, 48);
+  for (auto& v : cone.vertices)
+    if (v.z() > 5.0) v.head<2>() *= 0.8;
+  EXPECT_TRUE(analyse_surface(cone).cylinders.empty());
+}
+
+TEST(AnalyseSurface, SubdividedFacetsStillMakeOneCylinder) {
+  // Split every side quad of a 32-gon peg into 3 x 3 coplanar pieces (as "subdiv" CAD exports do).
+  const geometry::Mesh source = geometry::cylinder(4.0, 0.0, 9.0, 32);
+  geometry::Mesh mesh;
+  mesh.vertices = source.vertices;
+  // cylinder() emits per segment the side quad (a b c d as triangles a b c, a c d), then one
+  // triangle of each cap.
+  for (std::size_t t = 0; t < source.triangles.size(); t += 4) {
+    const auto q0 = source.triangles[t], q1 = source.triangles[t + 1];
+    auto at = [&](int v) { return source.vertices[static_cast<std::size_t>(v)]; };
+    const Eigen::Vector3d a = at(q0[0]), b = at(q0[1]), c = at(q0[2]), d = at(q1[2]);
+    const int base = static_cast<int>(mesh.vertices.size());
+    for (int i = 0; i <= 3; ++i)
+      for (int j = 0; j <= 3; ++j) {
+        const double u = i / 3.0, w = j / 3.0;
+        mesh.vertices.push_back((1 - w) * ((1 - u) * a + u * b) + w * ((1 - u) * d + u * c));
+      }
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int p = base + i * 4 + j, right = p + 4;
+        mesh.triangles.push_back({p, right, right + 1});
+        mesh.triangles.push_back({p, right + 1, p + 1});
+      }
+    mesh.triangles.push_back(source.triangles[t + 2]);
+    mesh.triangles.push_back(source.triangles[t + 3]);
+  }
+  const MeshSurface surface = analyse_surface(mesh);
+  ASSERT_EQ(surface.cylinders.size(), 1U);
+  EXPECT_NEAR(surface.cylinders[0].radius, 4.0, 1e-9);
+  EXPECT_EQ(surface.cylinders[0].triangles.size(), 32U * 18U);
+}
+
+TEST(AnalyseSurface, CradleGrooveIsAHalfCylinderHole) {
+  const MeshSurface surface = analyse_surface(cradle(12.0, 10.0, 5.0, 0.0, 20.0, 24));
+  ASSERT_EQ(surface.cylinders.size(), 1U);
+  EXPECT_FALSE(surface.cylinders[0].convex);
+  EXPECT_NEAR(surface.cylinders[0].radius, 5.0, 1e-9);
+  EXPECT_EQ(surface.cylinders[0].triangles.size(), 48U);
+}
+
+TEST(CylinderContact, PegIn96GonHoleIsOneFullRing) {
+  const geometry::Mesh hole_mesh = geometry::tube(5.0, 15.0, 0.0, 10.0, 96);
+  const geometry::Mesh peg_mesh = geometry::cylinder(5.0, -5.0, 20.0, 40);
+  const MeshSurface hole = analyse_surface(hole_mesh), peg = analyse_surface(peg_mesh);
+  const CylinderSurface* inner = nullptr;
+  for (const auto& c : hole.cylinders)
+    if (!c.convex) inner = &c;
+  ASSERT_NE(inner, nullptr);
+  const auto patch = cylinder_contact(*inner, hole_mesh, peg.cylinders[0], peg_mesh, 0.1);
+  ASSERT_TRUE(patch);
+  EXPECT_EQ(patch->kind, Patch::Kind::cylinder);
+  EXPECT_TRUE(patch->moving_is_shaft);
+  EXPECT_DOUBLE_EQ(patch->angular_extent, 2 * kPi);
+  EXPECT_NEAR(patch->radius, 5.0, 1e-9);
+  EXPECT_NEAR(patch->axis_max - patch->axis_min, 10.0, 1e-9);  // the hole's length, not the peg's
+  EXPECT_NEAR(patch->area, 2 * kPi * 5.0 * 10.0, 1e-6);
+  EXPECT_NEAR((patch->axis_point - Eigen::Vector3d(0, 0, 5)).norm(), 0.0, 1e-9);
+  for (const auto& p : patch->points) EXPECT_NEAR(distance_to_cylinder_band(*patch, p), 0.0, 1e-9);
+
+  // Roles swapped: the hole is the moving part.
+  const auto swapped = cylinder_contact(peg.cylinders[0], peg_mesh, *inner, hole_mesh, 0.1);
+  ASSERT_TRUE(swapped);
+  EXPECT_FALSE(swapped->moving_is_shaft);
+}
+
+TEST(CylinderContact, RejectsLooseFitsOffsetAxesAndDisjointExtents) {
+  const geometry::Mesh hole_mesh = geometry::tube(5.0, 15.0, 0.0, 10.0, 96);
+  const MeshSurface hole = analyse_surface(hole_mesh);
+  const CylinderSurface& inner = hole.cylinders[0].convex ? hole.cylinders[1] : hole.cylinders[0];
+  auto contact_with = [&](const geometry::Mesh& peg_mesh) {
+    const MeshSurface peg = analyse_surface(peg_mesh);
+    return cylinder_contact(inner, hole_mesh, peg.cylinders.at(0), peg_mesh, 0.1);
+  };
+  EXPECT_FALSE(contact_with(geometry::cylinder(4.8, -5.0, 20.0, 40)));   // radial gap 0.2 > eps
+  EXPECT_FALSE(contact_with(geometry::cylinder(5.0, 10.0, 20.0, 40)));   // end to end, no common length
+  geometry::Mesh shifted = geometry::cylinder(5.0, -5.0, 20.0, 40);
+  for (auto& v : shifted.vertices) v.x() += 0.3;
+  EXPECT_FALSE(contact_with(shifted));                                   // axis 0.3 off
+}
+
+}  // namespace
+}  // namespace asmplan::relations
