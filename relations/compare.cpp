@@ -181,6 +181,22 @@ void print_relations(const RelationSet& rs, std::ostream& out) {
     for (const auto& b : blocked) out << "\n  " << b;
     out << "\n";
   }
+  if (!rs.removal.empty() && rs.size() > 1) {
+    out << "\nremovable from the complete product (one direction free w.r.t. all other parts):";
+    std::size_t count = 0;
+    for (const Removal& r : rs.removal) {
+      bool some = false;
+      for (std::size_t j = 0; j < r.directions.size() && !some; ++j) {
+        some = true;
+        for (int i = 0; i < rs.size() && some; ++i) some = i == r.part || r.free(i, j);
+      }
+      if (some) {
+        out << ' ' << name(r.part);
+        ++count;
+      }
+    }
+    out << (count == 0 ? " none\n" : "\n");
+  }
   if (!rs.findings.empty()) {
     out << "\nfindings:\n";
     for (const auto& f : rs.findings) out << "  " << f.kind << ": " << f.message << "\n";

@@ -71,7 +71,9 @@ std::string free_motion_names(const std::array<bool, 12>& free_motion);
 void print_comparison(const Comparison& comparison, std::ostream& out);
 
 /// The summary of one analysis: parts, tolerance, method, frame; a table of the contacting pairs
-/// (category, both DoCs, area, removability both ways); the pairs with X^cf = 0; the findings.
+/// (category, both DoCs, area, removability both ways); the pairs with X^cf = 0; the parts that can
+/// leave the complete product along one candidate direction free w.r.t. all others at once (the
+/// strict check of SPEC 4.1: the possible last steps of assembly); the findings.
 void print_relations(const RelationSet& relations, std::ostream& out);
 
 /// CSV, one row per pair: assembly,reference,moving,category,doc_table,doc_kinematic,difference,

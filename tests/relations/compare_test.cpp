@@ -82,6 +82,25 @@ TEST(CompareMethods, CsvAndPrintedTables) {
   EXPECT_NE(printed.str().find("no/yes"), std::string::npos);
 }
 
+TEST(PrintRelations, PairsBlockedPairsRemovablePartsAndFindings) {
+  RelationSet rs = three_parts();
+  rs.tolerance = 0.25;
+  // Two candidate directions per part; bit j of free_mask[i] = direction j free w.r.t. part i.
+  for (int k = 0; k < 3; ++k) rs.removal.push_back({k, {Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()}, {{3}, {3}, {3}}});
+  rs.removal[1].free_mask = {{1}, {3}, {2}};  // b: +z free of a, -z free of c, none free of both
+  rs.removal[2].free_mask = {{1}, {0}, {3}};  // c: blocked by b (X^cf(b, c) = 0)
+  rs.findings.push_back({"isolated", "part 'x' touches no other part"});
+  std::ostringstream out;
+  print_relations(rs, out);
+  const std::string text = out.str();
+  EXPECT_NE(text.find("3 parts, 2 contacting pairs, tolerance 0.2500 mm, doc by table, contact frames"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("b         c         cylinder     8     10    0.00         no/yes"), std::string::npos) << text;
+  EXPECT_NE(text.find("X^cf = 0 (no straight way out):\n  c from b\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("all other parts): a\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("findings:\n  isolated: part 'x' touches no other part\n"), std::string::npos) << text;
+}
+
 TEST(CompareMethods, NoContactsGivesEmptyTables) {
   RelationSet rs;
   rs.parts.push_back({0, "alone", "graspable", true});
