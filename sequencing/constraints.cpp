@@ -155,6 +155,18 @@ Constraints::Constraints(const relations::RelationSet& rs, Feasibility feasibili
 }
 
 int Constraints::violations(std::span<const int> order) const {
+  if (words_ == 1) {  // the common case, without allocating a PartSet
+    std::uint64_t earlier = 0;
+    int count = 0;
+    for (std::size_t p = 0; p < order.size(); ++p) {
+      const int k = order[p];
+      if (p > 0)
+        count += int{!sequence_.satisfied(k, earlier)} + int{(contact_[static_cast<std::size_t>(k)] & earlier) == 0} +
+                 int{has_motion_ && !motion_.satisfied(k, earlier)};
+      earlier |= std::uint64_t{1} << k;
+    }
+    return count;
+  }
   PartSet earlier(parts_);
   int count = 0;
   for (std::size_t p = 0; p < order.size(); ++p) {

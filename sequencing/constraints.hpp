@@ -50,6 +50,12 @@ class BlockerSets {
   /// Adds the options of part k (k must be the next part in index order); each mask has words() words.
   void add_part(const std::vector<std::vector<std::uint64_t>>& option_blockers);
   [[nodiscard]] bool satisfied(int part, const PartSet& earlier) const;
+  /// The same for products of at most 64 parts, the earlier parts as one word.
+  [[nodiscard]] bool satisfied(int part, std::uint64_t earlier) const {
+    for (std::size_t o = begin_[static_cast<std::size_t>(part)]; o < begin_[static_cast<std::size_t>(part) + 1]; ++o)
+      if ((masks_[o] & earlier) == 0) return true;
+    return false;
+  }
   [[nodiscard]] std::size_t options(int part) const { return begin_[static_cast<std::size_t>(part) + 1] - begin_[static_cast<std::size_t>(part)]; }
   [[nodiscard]] std::span<const std::uint64_t> blockers(int part, std::size_t option) const;
 

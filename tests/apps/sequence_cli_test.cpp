@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -118,6 +119,32 @@ TEST_F(SequenceCli, WritesPlanAndParetoFront) {
   const std::string csv = slurp(root_ / "work" / "pareto.csv");
   EXPECT_THAT(csv, StartsWith("order,difficulty,efficiency\nbody "));
   EXPECT_EQ(work_files(), 2U);  // no temporary files left
+}
+
+TEST_F(SequenceCli, ChainsawPlansRespectTheDocumentedPrecedences) {
+  // The generated chainsaw (datasets/chainsaw) through asm-relations, then asm-sequence; every
+  // precedence of its expected.json must hold in the plan's order.
+  const fs::path dataset = fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw";
+  const std::string relations_binary = (fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations").string();
+  const std::string make_relations = "'" + relations_binary + "' '" + (dataset / "assembly.json").string() + "' -o '" +
+                                     (root_ / "work" / "chainsaw.json").string() + "' 2> /dev/null";
+  ASSERT_EQ(std::system(make_relations.c_str()), 0);
+  const Result r = run("chainsaw.json --trials 20 --generations 200 -o plan.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plan = nlohmann::json::parse(slurp(root_ / "work" / "plan.json"));
+  EXPECT_EQ(plan["available_rate"], 1.0);
+  EXPECT_EQ(plan["feasibility"], "strict");
+  const auto expected = nlohmann::json::parse(slurp(dataset / "expected.json"));
+  ASSERT_FALSE(expected["precedences"].empty());
+  std::map<std::string, std::size_t> position;
+  for (std::size_t p = 0; p < plan["order"].size(); ++p) position[plan["order"][p].get<std::string>()] = p;
+  EXPECT_EQ(position[expected["base"].get<std::string>()], 0U);
+  for (const auto& pair : expected["precedences"])
+    EXPECT_LT(position.at(pair[0].get<std::string>()), position.at(pair[1].get<std::string>())) << pair.dump();
+  for (std::size_t p = 1; p < plan["steps"].size(); ++p) {
+    EXPECT_EQ(plan["steps"][p]["insertion"].size(), 3U);
+    EXPECT_FALSE(plan["steps"][p]["touches"].empty());
+  }
 }
 
 TEST_F(SequenceCli, PlanGoesToStandardOutputWithoutOutputOption) {

@@ -14,9 +14,10 @@ target_link_libraries(bench_dtlz PRIVATE asmplan_sequencing benchmark::benchmark
 # (docs/performance.md: sequencing). pagmo is linked into this benchmark only.
 find_package(pagmo REQUIRED)
 add_executable(bench_sequence bench_sequence.cpp)
-target_link_libraries(bench_sequence PRIVATE asmplan_sequencing asmplan_relations_model Pagmo::pagmo benchmark::benchmark
-  TBB::tbb asmplan_warnings)
-target_compile_definitions(bench_sequence PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_sequence PRIVATE asmplan_sequencing asmplan_relations asmplan_geometry Pagmo::pagmo
+  benchmark::benchmark TBB::tbb asmplan_warnings)
+target_compile_definitions(bench_sequence PRIVATE ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(bench_sequence asmplan_generated_datasets)
 
 # asm-relations time per stage on the chainsaw and chainsaw_fine (docs/performance.md: relations);
 # reads the datasets asm-datasets generates into the build tree.
