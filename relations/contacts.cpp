@@ -5,8 +5,10 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -47,10 +49,23 @@ std::pair<Vec3, Vec3> plane_basis(const Vec3& n) {
 // ---- convex clipping (Sutherland-Hodgman) with a linear height attribute ---------------------
 
 struct ClipPoint {
-  Vec2 p;
-  double h;  ///< height of the other surface above this point of the plane
+  Eigen::Array2d p = Eigen::Array2d::Zero();
+  double h = 0.0;  ///< height of the other surface above this point of the plane
 };
-using ClipPolygon = std::vector<ClipPoint>;
+/// A convex polygon of at most 3 + 5 vertices: a triangle clipped by two slab planes and three
+/// edges (each clip adds at most one vertex); fixed storage keeps the hot loop free of allocation.
+class ClipPolygon {
+ public:
+  void push_back(const ClipPoint& p) { points_[size_++] = p; }
+  [[nodiscard]] std::size_t size() const { return size_; }
+  const ClipPoint& operator[](std::size_t i) const { return points_[i]; }
+  [[nodiscard]] const ClipPoint* begin() const { return points_.data(); }
+  [[nodiscard]] const ClipPoint* end() const { return points_.data() + size_; }
+
+ private:
+  std::array<ClipPoint, 9> points_;
+  std::size_t size_ = 0;
+};
 
 /// Keeps the part of `polygon` where side(point) >= 0 (side affine in the point).
 template <class Side>
@@ -79,8 +94,8 @@ double signed_area(const ClipPolygon& polygon, Vec2* centroid = nullptr) {
   double twice = 0.0;
   Vec2 c = Vec2::Zero();
   for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Vec2& a = polygon[i].p;
-    const Vec2& b = polygon[(i + 1) % polygon.size()].p;
+    const Vec2 a = polygon[i].p.matrix();
+    const Vec2 b = polygon[(i + 1) % polygon.size()].p.matrix();
     const double cross = a.x() * b.y() - a.y() * b.x();
     twice += cross;
     c += cross * (a + b);
@@ -116,7 +131,7 @@ std::optional<TriangleContact> triangle_contact(const Mesh& ma, const Vec3& na, 
   for (std::size_t e = 0; e < 3 && polygon.size() >= 3; ++e) {
     const Vec2 from = corners[e], edge = corners[(e + 1) % 3] - corners[e];
     polygon = clip(polygon, [&](const ClipPoint& q) {
-      const Vec2 d = q.p - from;
+      const Vec2 d = q.p.matrix() - from;
       return edge.x() * d.y() - edge.y() * d.x();
     });
   }
@@ -249,6 +264,54 @@ std::vector<Vec2> simplified(const std::vector<Vec2>& loop, double tolerance) {
   return out;
 }
 
+/// The oriented boundary loops (as welded vertex ids) of a set of triangles of one mesh: directed
+/// edges not cancelled by their reverse, chained. nullopt when the set is not a clean triangulation
+/// there (a vertex starting two boundary edges, an edge used twice the same way, an open chain);
+/// the caller then unites the triangles themselves. `reverse` flips every triangle (the moving
+/// part's faces wind clockwise about the reference normal).
+std::optional<std::vector<std::vector<int>>> boundary_loops(const Mesh& mesh, const std::vector<int>& welded,
+                                                           const std::vector<int>& triangles, bool reverse) {
+  std::vector<std::pair<int, int>> edges;
+  for (int t : triangles) {
+    std::array<int, 3> v{};
+    for (std::size_t c = 0; c < 3; ++c)
+      v[c] = welded[static_cast<std::size_t>(mesh.triangles[static_cast<std::size_t>(t)][c])];
+    if (reverse) std::swap(v[1], v[2]);
+    for (std::size_t c = 0; c < 3; ++c)
+      if (v[c] != v[(c + 1) % 3]) edges.emplace_back(v[c], v[(c + 1) % 3]);
+  }
+  std::sort(edges.begin(), edges.end());
+  if (std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return std::nullopt;
+  std::vector<std::pair<int, int>> boundary;
+  for (const auto& [a, b] : edges)
+    if (!std::binary_search(edges.begin(), edges.end(), std::pair{b, a})) boundary.emplace_back(a, b);
+  // boundary is sorted by start vertex; a vertex may start only one boundary edge.
+  for (std::size_t i = 1; i < boundary.size(); ++i)
+    if (boundary[i].first == boundary[i - 1].first) return std::nullopt;
+  auto next = [&](int from) -> const std::pair<int, int>* {
+    auto it = std::lower_bound(boundary.begin(), boundary.end(), std::pair{from, std::numeric_limits<int>::min()});
+    return it != boundary.end() && it->first == from ? &*it : nullptr;
+  };
+  std::vector<char> used(boundary.size(), 0);
+  std::vector<std::vector<int>> loops;
+  for (std::size_t start = 0; start < boundary.size(); ++start) {
+    if (used[start]) continue;
+    std::vector<int> loop;
+    const std::pair<int, int>* edge = &boundary[start];
+    while (true) {
+      const auto index = static_cast<std::size_t>(edge - boundary.data());
+      if (used[index]) break;
+      used[index] = 1;
+      loop.push_back(edge->first);
+      edge = next(edge->second);
+      if (!edge) return std::nullopt;
+    }
+    if (edge != &boundary[start] || loop.size() < 3) return std::nullopt;
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
 struct PlaneCluster {
   Vec3 normal, origin;
   double offset = 0.0;
@@ -359,7 +422,9 @@ class PairAnalysis {
         std::sort(list->begin(), list->end());
         list->erase(std::unique(list->begin(), list->end()), list->end());
       }
-      std::vector<std::vector<Vec2>> polys_a, polys_b;
+      Region2 region_a, region_b;
+      auto& polys_a = region_a.pieces;
+      auto& polys_b = region_b.pieces;
       double lo = 0.0, hi = 0.0;  // offsets of the reference triangles from the cluster plane
       for (int t : tris_a) {
         std::vector<Vec2> poly;
@@ -371,18 +436,31 @@ class PairAnalysis {
         }
         polys_a.push_back(std::move(poly));
       }
+      bool clipped = false;
       for (int t : tris_b) {
         ClipPolygon poly;
         for (int c = 0; c < 3; ++c) {
           const Vec3 p = mb_.corner(static_cast<std::size_t>(t), c);
-          poly.push_back({to_2d(p), (p - shape.origin).dot(shape.n)});
+          const double h = (p - shape.origin).dot(shape.n);
+          poly.push_back({to_2d(p), h});
+          clipped = clipped || h < lo - eps_ || h > hi + eps_;
         }
         poly = clip_to_slab(std::move(poly), lo - eps_, hi + eps_);  // tilted faces: the part within eps
         std::vector<Vec2> flat;
-        for (const auto& q : poly) flat.push_back(q.p);
+        for (const auto& q : poly) flat.push_back(q.p.matrix());
         if (flat.size() >= 3) polys_b.push_back(std::move(flat));
       }
-      for (Polygon2& component : overlap_of_unions(polys_a, polys_b)) {
+      auto add_loops = [&](Region2& region, const Mesh& mesh, const std::vector<int>& welded,
+                           const std::vector<int>& tris, bool reverse) {
+        if (const auto loops = boundary_loops(mesh, welded, tris, reverse))
+          for (const auto& loop : *loops) {
+            region.loops.emplace_back();
+            for (int v : loop) region.loops.back().push_back(to_2d(mesh.vertices[static_cast<std::size_t>(v)]));
+          }
+      };
+      add_loops(region_a, ma_, sa_.welded, tris_a, false);
+      if (!clipped) add_loops(region_b, mb_, sb_.welded, tris_b, true);
+      for (Polygon2& component : overlap(region_a, region_b)) {
         if (component.area <= 1e-6 * eps_ * eps_) continue;
         PatchCandidate candidate;
         candidate.order = contacts.size();

@@ -117,8 +117,8 @@ std::vector<std::pair<int, int>> edge_neighbours(const geometry::Mesh& mesh, con
 
 double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
-Facets build_facets(const geometry::Mesh& mesh, const std::vector<Vec3>& normals, const std::vector<double>& areas) {
-  const std::vector<int> id = welded_ids(mesh);
+Facets build_facets(const geometry::Mesh& mesh, const std::vector<int>& id, const std::vector<Vec3>& normals,
+                    const std::vector<double>& areas) {
   const auto neighbours = edge_neighbours(mesh, id, normals);
   DisjointSets sets(mesh.triangles.size());
   for (const auto& [a, b] : neighbours)
@@ -547,7 +547,8 @@ MeshSurface analyse_surface(const geometry::Mesh& mesh, double parallel_angle_de
     out.areas[t] = 0.5 * scaled.norm();
     if (out.areas[t] > min_area) out.normals[t] = scaled.normalized();
   }
-  const Facets facets = build_facets(mesh, out.normals, out.areas);
+  out.welded = welded_ids(mesh);
+  const Facets facets = build_facets(mesh, out.welded, out.normals, out.areas);
   out.cylinders = CylinderFinder(mesh, facets, parallel_angle_deg * kDegree).run();
   for (std::size_t c = 0; c < out.cylinders.size(); ++c)
     for (int t : out.cylinders[c].triangles) out.cylinder_of[static_cast<std::size_t>(t)] = static_cast<int>(c);

@@ -27,6 +27,7 @@ struct MeshSurface {
   std::vector<double> areas;             ///< per triangle, mm^2
   std::vector<CylinderSurface> cylinders;
   std::vector<int> cylinder_of;          ///< per triangle: index into `cylinders`, or -1
+  std::vector<int> welded;               ///< per vertex: welded_ids (relations/mesh_topology.hpp)
 };
 
 /**

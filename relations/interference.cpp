@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -39,12 +38,17 @@ struct SolidQueries::Impl {
   explicit Impl(const geometry::Mesh& m) : mesh(m), scene(mesh) {
     const std::vector<int> id = welded_ids(mesh);
     const std::size_t n = mesh.triangles.size();
-    std::vector<Eigen::Vector3d> vertex_sum(mesh.vertices.size(), Eigen::Vector3d::Zero());
-    std::unordered_map<std::uint64_t, Eigen::Vector3d> edge_sum;
-    std::vector<Eigen::Vector3d> face(n);
     auto corner_id = [&](std::size_t t, std::size_t c) {
       return id[static_cast<std::size_t>(mesh.triangles[t][c % 3])];
     };
+    std::vector<Eigen::Vector3d> vertex_sum(mesh.vertices.size(), Eigen::Vector3d::Zero());
+    struct EdgeUse {
+      std::uint64_t key;
+      std::uint32_t triangle, corner;
+    };
+    std::vector<EdgeUse> uses;
+    uses.reserve(3 * n);
+    std::vector<Eigen::Vector3d> face(n);
     for (std::size_t t = 0; t < n; ++t) {
       face[t] = geometry::triangle_normal_scaled(mesh, t).normalized();
       if (!face[t].allFinite()) face[t].setZero();
@@ -52,19 +56,22 @@ struct SolidQueries::Impl {
         const Eigen::Vector3d p = mesh.corner(t, static_cast<int>(c));
         const Eigen::Vector3d u = mesh.corner(t, static_cast<int>((c + 1) % 3)) - p;
         const Eigen::Vector3d w = mesh.corner(t, static_cast<int>((c + 2) % 3)) - p;
-        const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
-        vertex_sum[static_cast<std::size_t>(corner_id(t, c))] += angle * face[t];
-        auto [it, fresh] = edge_sum.try_emplace(edge_key(corner_id(t, c), corner_id(t, c + 1)), face[t]);
-        if (!fresh) it->second += face[t];
+        vertex_sum[static_cast<std::size_t>(corner_id(t, c))] += std::atan2(u.cross(w).norm(), u.dot(w)) * face[t];
+        uses.push_back({edge_key(corner_id(t, c), corner_id(t, c + 1)), static_cast<std::uint32_t>(t),
+                        static_cast<std::uint32_t>(c)});
       }
     }
     corner_normals.resize(n);
     edge_normals.resize(n);
     for (std::size_t t = 0; t < n; ++t)
-      for (std::size_t c = 0; c < 3; ++c) {
-        corner_normals[t][c] = vertex_sum[static_cast<std::size_t>(corner_id(t, c))];
-        edge_normals[t][c] = edge_sum[edge_key(corner_id(t, c), corner_id(t, c + 1))];
-      }
+      for (std::size_t c = 0; c < 3; ++c) corner_normals[t][c] = vertex_sum[static_cast<std::size_t>(corner_id(t, c))];
+    std::sort(uses.begin(), uses.end(), [](const EdgeUse& a, const EdgeUse& b) { return a.key < b.key; });
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (; j < uses.size() && uses[j].key == uses[i].key; ++j) sum += face[uses[j].triangle];
+      for (; i < j; ++i) edge_normals[uses[i].triangle][uses[i].corner] = sum;
+    }
   }
 
   /// Parameters t in (t_near, t_far] where the ray meets the surface, in order; one per place

@@ -5,7 +5,9 @@
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/convex_hull_2.h>
 
+#include <algorithm>
 #include <iterator>
+#include <utility>
 
 namespace asmplan::relations {
 
@@ -41,15 +43,47 @@ std::vector<Eigen::Vector2d> to_eigen(const Polygon& polygon) {
   return out;
 }
 
+/// The region as a polygon set: from its loops, applied largest first (outer boundaries joined,
+/// holes subtracted, so nested islands come out right), or from its pieces when a loop is not
+/// simple (a T-junction or pinch in the triangulation).
+PolygonSet region_set(const Region2& region) {
+  PolygonSet set;
+  std::vector<Polygon> loops;
+  for (const auto& loop : region.loops) {
+    Polygon polygon;
+    for (const auto& p : loop) polygon.push_back(Point(p.x(), p.y()));
+    if (polygon.size() < 3 || !polygon.is_simple()) {
+      loops.clear();
+      break;
+    }
+    loops.push_back(std::move(polygon));
+  }
+  if (!loops.empty()) {
+    std::vector<std::pair<Kernel::FT, std::size_t>> order;
+    for (std::size_t i = 0; i < loops.size(); ++i) order.emplace_back(CGAL::abs(loops[i].area()), i);
+    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (const auto& [area, i] : order) {
+      Polygon& loop = loops[i];
+      if (loop.orientation() == CGAL::COUNTERCLOCKWISE) {
+        set.join(loop);
+      } else {
+        loop.reverse_orientation();
+        set.difference(loop);
+      }
+    }
+    return set;
+  }
+  const std::vector<Polygon> pieces = convex_polygons(region.pieces);
+  if (!pieces.empty()) set.join(pieces.begin(), pieces.end());
+  return set;
+}
+
 }  // namespace
 
-std::vector<Polygon2> overlap_of_unions(const std::vector<std::vector<Eigen::Vector2d>>& a,
-                                        const std::vector<std::vector<Eigen::Vector2d>>& b) {
-  const std::vector<Polygon> pa = convex_polygons(a), pb = convex_polygons(b);
-  if (pa.empty() || pb.empty()) return {};
-  PolygonSet set_a, set_b;
-  set_a.join(pa.begin(), pa.end());
-  set_b.join(pb.begin(), pb.end());
+std::vector<Polygon2> overlap(const Region2& a, const Region2& b) {
+  PolygonSet set_a = region_set(a);
+  const PolygonSet set_b = region_set(b);
+  if (set_a.is_empty() || set_b.is_empty()) return {};
   set_a.intersection(set_b);
 
   std::vector<PolygonWithHoles> components;
