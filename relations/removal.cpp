@@ -36,6 +36,8 @@ constexpr double kSameDirectionAngle = 1e-4;
 constexpr double kSameNormalAngle = 2.0 * std::numbers::pi / 180.0;
 // Beyond this many distinct normals the cone edges are left to the sphere sample (cost is cubic).
 constexpr std::size_t kMaxConeNormals = 256;
+// Sectors of a cylinder's circumference that stand for its radial normals in free cones (22.5 deg).
+constexpr std::size_t kRadialSectors = 16;
 // Sliding directions tried in the plane of a contact whose normals are all parallel (every 15 deg).
 constexpr int kSlidingRing = 24;
 // A cone edge may violate a constraint by this much (n . d >= -slack): measured normals of
@@ -43,6 +45,8 @@ constexpr int kSlidingRing = 24;
 constexpr double kConeSlack = 1e-3;
 // Edge samples every diagonal / 40: edge-edge crossings of features wider than that are found.
 constexpr double kEdgeSamplesPerDiagonal = 40.0;
+// Edges whose two faces meet at less than this dihedral deviation from flat get no samples.
+constexpr double kFlatEdgeAngle = 0.5 * std::numbers::pi / 180.0;
 // A vertex offset goes tolerance/2 behind every face it lies on, i.e. tolerance/2 * s along the
 // inward pseudonormal with s = 1 / min(cos); s is capped for knife edges (< 15 degrees).
 constexpr double kMaxOffsetScale = 4.0;
@@ -131,6 +135,9 @@ std::vector<Sample> surface_samples(const Mesh& mesh) {
   for (std::size_t v = 0; v < positions.size(); ++v)
     if (const auto inward = inward_offset(vertex_sum[v], vertex_normals[v])) samples.push_back({positions[v], *inward});
   for (const auto& [edge, normals] : long_edges) {
+    // An edge inside a flat face (a triangulation diagonal) is no feature: another part's edge
+    // crossing it crosses the face, which that edge's own samples find.
+    if (normals.size() == 2 && normals[0].dot(normals[1]) >= std::cos(kFlatEdgeAngle)) continue;
     Vector3d sum = Vector3d::Zero();
     for (const Vector3d& n : normals) sum += n;
     const auto inward = inward_offset(sum, normals);
@@ -180,6 +187,25 @@ struct PartGeometry {
   explicit PartGeometry(const Mesh& mesh)
       : scene(mesh), samples(surface_samples(mesh)), box(geometry::bounding_box(mesh)) {
     if (!samples.empty()) cluster_samples(samples, 0, samples.size(), clusters);
+    spread_cluster_order();
+  }
+
+ private:
+  /// Visits the kd leaves in bit-reversed order (0, n/2, n/4, 3n/4, ...), so each chunk of rays
+  /// samples the whole part: most directions are blocked somewhere, and an early chunk finds it.
+  void spread_cluster_order() {
+    unsigned bits = 0;
+    while ((std::size_t{1} << bits) < clusters.size()) ++bits;
+    std::vector<std::pair<std::size_t, std::size_t>> keyed;
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+      std::size_t reversed = 0;
+      for (unsigned b = 0; b < bits; ++b) reversed |= ((c >> b) & 1U) << (bits - 1 - b);
+      keyed.emplace_back(reversed, c);
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<SampleCluster> spread;
+    for (const auto& [key, c] : keyed) spread.push_back(clusters[c]);
+    clusters = std::move(spread);
   }
 };
 
@@ -396,20 +422,35 @@ std::vector<Vector3d> distinct_normals(const std::vector<Vector3d>& normals) {
   return kept;
 }
 
-/// The constraint normals of a patch (reference into moving): its plane normal, or the radial
-/// directions at a cylinder's sample points (inward when the moving part is the shaft).
+/// The constraint normals of a patch (reference into moving): its plane normal, or for a cylinder
+/// the radial directions it covers (inward when the moving part is the shaft), one per occupied
+/// sector of kRadialSectors around the axis, at the sector's centre. Sectors are fixed by the axis
+/// alone, so parallel cylinders give the same normals and their cones merge instead of
+/// multiplying the cubic cone computation; the tight direction of a cylinder, its axis, is a
+/// candidate of its own.
 void append_patch_normals(const Patch& patch, std::vector<Vector3d>& normals) {
   if (patch.kind == Patch::Kind::plane) {
     if (patch.normal.norm() > 0.0) normals.push_back(patch.normal.normalized());
     return;
   }
   if (!(patch.axis.norm() > 0.0)) return;
-  const Vector3d axis = patch.axis.normalized();
+  Vector3d axis = patch.axis.normalized();
+  if (axis.z() < 0.0 || (axis.z() == 0.0 && (axis.y() < 0.0 || (axis.y() == 0.0 && axis.x() < 0.0)))) axis = -axis;
+  const Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
+  const double sector = 2.0 * std::numbers::pi / static_cast<double>(kRadialSectors);
+  std::array<bool, kRadialSectors> occupied{};
   for (const Vector3d& p : patch.points) {
     const Vector3d r = p - patch.axis_point;
     const Vector3d radial = r - r.dot(axis) * axis;
-    if (radial.norm() > 1e-9 * std::max(1.0, patch.radius))
-      normals.push_back(patch.moving_is_shaft ? Vector3d(-radial.normalized()) : Vector3d(radial.normalized()));
+    if (!(radial.norm() > 1e-9 * std::max(1.0, patch.radius))) continue;
+    const double angle = std::atan2(radial.dot(v), radial.dot(u)) + std::numbers::pi;  // [0, 2 pi]
+    occupied[static_cast<std::size_t>(std::min(static_cast<double>(kRadialSectors - 1), std::floor(angle / sector)))] = true;
+  }
+  for (std::size_t j = 0; j < occupied.size(); ++j) {
+    if (!occupied[j]) continue;
+    const double centre = (static_cast<double>(j) + 0.5) * sector - std::numbers::pi;
+    const Vector3d radial = std::cos(centre) * u + std::sin(centre) * v;
+    normals.push_back(patch.moving_is_shaft ? Vector3d(-radial) : radial);
   }
 }
 
