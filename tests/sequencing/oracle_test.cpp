@@ -12,6 +12,7 @@
 #include "sequencing/availability.hpp"
 #include "sequencing/dominance.hpp"
 #include "sequencing/trials.hpp"
+#include "seq_fixtures.hpp"
 
 namespace asmplan::sequencing {
 namespace {
@@ -175,6 +176,28 @@ INSTANTIATE_TEST_SUITE_P(Algorithms, Oracle,
                            name += to_string(param_info.param.feasibility);
                            return name;
                          });
+
+TEST(OracleWithMotion, ThreeObjectivesAndMotionFeasibility) {
+  // The five-part fixture with uncertainty scores and pairwise motion feasibility: a cannot be
+  // placed once s1 is there (X^mf(s1, a) = 0), which leaves (0 a b s1 s2) and (0 b a s1 s2).
+  relations::RelationSet rs = testing::small_product(true);
+  rs.motion->feasible = relations::IntMatrix::Ones(5, 5);
+  rs.motion->feasible(3, 1) = 0;
+  const AssemblyProblem problem(rs, {Feasibility::pairwise, parse_objectives("d,e,u")});
+  ASSERT_TRUE(problem.constraints().has_motion());
+  const Enumerated truth = enumerate_orders(problem);
+  ASSERT_EQ(truth.available.size(), 2U);
+  TrialOptions options;
+  options.trials = 4;
+  options.generations = 40;
+  options.population = 20;
+  const TrialsResult result = run_trials(problem, relations::build_part_graph(rs), options);
+  ASSERT_TRUE(result.overall_best().available());
+  EXPECT_EQ(result.overall_best().e.f, truth.best.e.f);
+  ASSERT_EQ(truth.best.e.f.size(), 3U);
+  for (const auto& point : result.pareto)
+    for (const auto& other : truth.available) EXPECT_FALSE(pareto_dominates(other.e.f, point.e.f));
+}
 
 }  // namespace
 }  // namespace asmplan::sequencing
