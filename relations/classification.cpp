@@ -12,11 +12,13 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-/// Planar normals grouped by direction (within the parallel angle of the group's first normal).
+/// Planar normals grouped by direction: a normal joins the first group whose area-weighted mean
+/// direction is within the parallel angle (a mean, not the first member, so a face split into
+/// strips tilted by +-5 degrees by a rounded edge stays one direction).
 struct Direction {
-  Eigen::Vector3d first;                            ///< first normal of the group
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();   ///< area-weighted sum of the normals
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();  ///< area-weighted sum of the normals
   double area = 0.0;
+  [[nodiscard]] Eigen::Vector3d mean() const { return sum.normalized(); }
 };
 
 std::vector<Direction> directions(const std::vector<Patch>& patches, double cos_tol) {
@@ -24,12 +26,9 @@ std::vector<Direction> directions(const std::vector<Patch>& patches, double cos_
   for (const Patch& patch : patches) {
     if (patch.kind != Patch::Kind::plane) continue;
     auto match = std::find_if(out.begin(), out.end(),
-                              [&](const Direction& d) { return d.first.dot(patch.normal) >= cos_tol; });
-    if (match == out.end()) {
-      out.push_back({patch.normal});
-      match = out.end() - 1;
-    }
-    match->sum += patch.area * patch.normal;
+                              [&](const Direction& d) { return d.mean().dot(patch.normal) >= cos_tol; });
+    if (match == out.end()) match = out.insert(out.end(), Direction{});
+    match->sum += (patch.area > 0.0 ? patch.area : 1.0) * patch.normal;  // a patch without area still counts
     match->area += patch.area;
   }
   return out;
@@ -106,7 +105,7 @@ Category category_of(const std::vector<Patch>& patches, bool threaded_pair, doub
   const double cos_tol = std::cos(parallel_angle_deg * kDegree);
   const auto dirs = directions(patches, cos_tol);
   const std::size_t count = dirs.size();
-  if (count == 2 && dirs[0].first.dot(dirs[1].first) <= -cos_tol) return Category::other;  // clamped
+  if (count == 2 && dirs[0].mean().dot(dirs[1].mean()) <= -cos_tol) return Category::other;  // clamped
   switch (count) {
     case 1: return Category::plane;
     case 2: return Category::two_planes;
@@ -183,16 +182,15 @@ Frame contact_frame(const PairContact& contact, double parallel_angle_deg) {
     frame.origin = c.axis_point + (frame.origin - c.axis_point).dot(z) * z;
     double along = 0.0;  // shoulders: planar normals along the axis say which way is out
     for (const Direction& d : dirs)
-      if (std::abs(d.first.dot(z)) >= cos_tol) along += d.area * (d.first.dot(z) > 0 ? 1.0 : -1.0);
+      if (std::abs(d.mean().dot(z)) >= cos_tol) along += d.area * (d.mean().dot(z) > 0 ? 1.0 : -1.0);
     if (along < 0.0) z = -z;
   } else {
-    z = dirs[static_cast<std::size_t>(largest(dirs, direction_area, [](const Direction&) { return true; }))]
-            .sum.normalized();
+    z = dirs[static_cast<std::size_t>(largest(dirs, direction_area, [](const Direction&) { return true; }))].mean();
   }
-  const int next = largest(dirs, direction_area, [&](const Direction& d) { return std::abs(d.sum.normalized().dot(z)) < cos_tol; });
+  const int next = largest(dirs, direction_area, [&](const Direction& d) { return std::abs(d.mean().dot(z)) < cos_tol; });
   Eigen::Vector3d x;
   if (next >= 0) {
-    x = dirs[static_cast<std::size_t>(next)].sum;
+    x = dirs[static_cast<std::size_t>(next)].mean();
     x = (x - x.dot(z) * z).normalized();
   } else {
     x = fallback_x(patches, z);

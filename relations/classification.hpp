@@ -11,7 +11,8 @@ namespace asmplan::relations {
 /**
  * The category of one set of patches (SPEC 3.2): any cylinder makes it `cylinder` (`screw_hole`
  * when `threaded_pair`), whatever planes lie beside it; otherwise the number of distinct planar
- * normal directions (closer than `parallel_angle_deg` are one; antiparallel ones are distinct)
+ * normal directions (a normal within `parallel_angle_deg` of a group's area-weighted mean direction
+ * joins that group; antiparallel ones are distinct)
  * gives plane .. five_planes, except exactly one antiparallel pair (a part clamped between two
  * parallel faces) and six or more directions, which are `other`. No patches: `none`.
  */

@@ -143,13 +143,15 @@ std::optional<TriangleContact> triangle_contact(const Mesh& ma, const Vec3& na, 
 
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int>;
 
-/// Boxes of the non-degenerate, non-cylinder triangles of `mesh` that meet `region`, grown by
-/// `grow` on every side.
-std::vector<Box> triangle_boxes(const Mesh& mesh, const MeshSurface& surface, const Eigen::AlignedBox3d& region,
-                                double grow) {
+/// Boxes of the non-degenerate triangles of `mesh` that meet `region`, grown by `grow` on every
+/// side, leaving out those of the cylinders flagged in `explained` (their contact is a cylinder
+/// patch, not facets).
+std::vector<Box> triangle_boxes(const Mesh& mesh, const MeshSurface& surface, const std::vector<char>& explained,
+                                const Eigen::AlignedBox3d& region, double grow) {
   std::vector<Box> boxes;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    if (surface.normals[t].isZero() || surface.cylinder_of[t] >= 0) continue;
+    const int cylinder = surface.cylinder_of[t];
+    if (surface.normals[t].isZero() || (cylinder >= 0 && explained[static_cast<std::size_t>(cylinder)])) continue;
     Eigen::AlignedBox3d box(mesh.corner(t, 0));
     box.extend(mesh.corner(t, 1));
     box.extend(mesh.corner(t, 2));
@@ -338,6 +340,8 @@ class PairAnalysis {
   }
 
   std::optional<PairContact> run() {
+    explained_a_.assign(sa_.cylinders.size(), 0);
+    explained_b_.assign(sb_.cylinders.size(), 0);
     std::vector<PatchCandidate> candidates = cylinder_patches();
     std::vector<PatchCandidate> planes = planar_patches();
     std::stable_sort(planes.begin(), planes.end(),
@@ -350,12 +354,13 @@ class PairAnalysis {
   }
 
  private:
-  std::vector<PatchCandidate> cylinder_patches() const {
+  std::vector<PatchCandidate> cylinder_patches() {
     std::vector<PatchCandidate> out;
-    for (const auto& ca : sa_.cylinders)
-      for (const auto& cb : sb_.cylinders) {
-        auto patch = cylinder_contact(ca, ma_, cb, mb_, eps_, angle_deg_);
+    for (std::size_t a = 0; a < sa_.cylinders.size(); ++a)
+      for (std::size_t b = 0; b < sb_.cylinders.size(); ++b) {
+        auto patch = cylinder_contact(sa_.cylinders[a], ma_, sb_.cylinders[b], mb_, eps_, angle_deg_);
         if (!patch) continue;
+        explained_a_[a] = explained_b_[b] = 1;
         // Axis towards the moving part's centroid: +z of the contact frame is then the way out.
         if ((moving_centroid_ - patch->axis_point).dot(patch->axis) < 0) {
           patch->axis = -patch->axis;
@@ -370,8 +375,8 @@ class PairAnalysis {
 
   std::vector<TriangleContact> triangle_contacts() const {
     const double min_area = 1e-6 * eps_ * eps_;
-    std::vector<Box> boxes_a = triangle_boxes(ma_, sa_, grown(bbox_b_, eps_), 0.5 * eps_);
-    std::vector<Box> boxes_b = triangle_boxes(mb_, sb_, grown(bbox_a_, eps_), 0.5 * eps_);
+    std::vector<Box> boxes_a = triangle_boxes(ma_, sa_, explained_a_, grown(bbox_b_, eps_), 0.5 * eps_);
+    std::vector<Box> boxes_b = triangle_boxes(mb_, sb_, explained_b_, grown(bbox_a_, eps_), 0.5 * eps_);
     std::vector<std::pair<int, int>> candidates;
     CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
                              [&](const Box& a, const Box& b) { candidates.emplace_back(a.info(), b.info()); });
@@ -520,6 +525,7 @@ class PairAnalysis {
   Vec3 moving_centroid_;
   double eps_, angle_deg_, cos_tol_;
   Eigen::AlignedBox3d bbox_a_, bbox_b_;
+  std::vector<char> explained_a_, explained_b_;  ///< per cylinder: it makes a cylinder patch here
   PairContact contact_;
 };
 

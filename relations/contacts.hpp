@@ -41,9 +41,9 @@ double default_tolerance(const geometry::Part& a, const geometry::Part& b);
  * (Epeck) of the union of the reference triangles and the union of the moving triangles projected
  * onto that plane; each connected component is one patch, its `points` the outer boundary
  * (counter-clockwise about the normal) on the reference face, its area net of holes.
- * Cylindrical patches: see cylinder_contact (relations/cylinders.hpp). Triangles that belong to a
- * recognised cylinder never form planar patches (a facet flat on a plane is a line contact in the
- * CAD intent). Patch order: cylinders first, then planes, by the lowest triangle indices involved
+ * Cylindrical patches: see cylinder_contact (relations/cylinders.hpp). The triangles of the
+ * cylinders that make a cylinder patch in this pair form no planar patches (their facets are
+ * explained by the cylinder). Patch order: cylinders first, then planes, by the lowest triangle indices involved
  * (independent of pose and scale). Regions: patches closer than eps (vertices and edge midpoints
  * against the other patch's polygon or cylinder band) are one region.
  * Interference: vertices and surface samples of one part deeper than eps inside the other give a

@@ -34,6 +34,8 @@ constexpr double kOnCircle = 0.01;
 /// its chord within this fraction of the radius. Cones (drafted holes), and the zones of UV spheres
 /// up to 64 x 128 facets, fail it.
 constexpr double kOnChord = 1e-3;
+/// Largest facet chord of a cylinder relative to the median one.
+constexpr double kMaxStepRatio = 2.5;
 /// Fraction of the band between a cylinder's lowest and highest vertex its facets must fill.
 constexpr double kBandFill = 0.8;
 /// Sample spacing of cylinder contact patches.
@@ -227,7 +229,8 @@ class CylinderFinder {
       std::vector<int> grown = grow({a, b}, *model);
       if (!refit(grown, *model)) continue;
       grown = grow({a, b}, *model);
-      if (grown.size() < 3 || !refit(grown, *model) || !fills_band(grown, *model) || doubly_curved(grown, *model))
+      if (grown.size() < 3 || !refit(grown, *model) || !uniform_steps(grown, *model) || !fills_band(grown, *model) ||
+          doubly_curved(grown, *model))
         continue;
       for (int f : grown) assigned_[static_cast<std::size_t>(f)] = true;
       out.push_back(surface(grown, *model));
@@ -347,6 +350,20 @@ class CylinderFinder {
     if (!circle) return false;
     std::tie(m.centre, m.radius) = *circle;
     return true;
+  }
+
+  /// A tessellated cylinder face has (nearly) equal angular steps; a flat face continued by the
+  /// fine facets of a rounded edge can pass for a wide arc of huge radius, with one step many
+  /// times the others.
+  [[nodiscard]] bool uniform_steps(const std::vector<int>& members, const Model& m) const {
+    std::vector<double> steps;
+    for (int f : members) {
+      const auto ends = chord(facet(f), m);
+      if (!ends) return false;
+      steps.push_back((ends->second - ends->first).norm());
+    }
+    std::sort(steps.begin(), steps.end());
+    return steps.back() <= kMaxStepRatio * steps[steps.size() / 2];
   }
 
   /// A cylinder's facets are strips spanning (nearly) the same axial range, so together they fill

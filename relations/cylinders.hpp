@@ -43,7 +43,9 @@ struct MeshSurface {
  * within 1 % of the radius, whose inner vertices (subdivision points) lie no deeper than the
  * facet's sagitta, and whose vertices all project onto the facet's chord within 0.1 % of the radius
  * (the facet is a strip parallel to the axis: rejects cones and sphere zones); then axis (smallest eigenvector of the area-weighted sum of n n^T) and circle
- * (algebraic least squares) are refitted and the growth repeated. Three facets or more that fill
+ * (algebraic least squares) are refitted and the growth repeated. Three facets or more, with
+ * chords no longer than 2.5 times the median (a flat face continued by the fine facets of a rounded
+ * edge is no arc of huge radius), that fill
  * at least 80 % of the band between their lowest and highest vertex (cylinder facets span the same
  * axial range; a sphere's meridian, which passes the other tests, fills 2 / pi) and that are not a
  * short strip of a doubly curved surface (facets beyond both rims tilting away from the axis with

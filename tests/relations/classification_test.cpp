@@ -3,12 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
 #include <string>
 
 #include "contact_fixtures.hpp"
+#include "geometry/load.hpp"
 #include "geometry/primitives.hpp"
+#include "geometry/units.hpp"
 #include "relations/contacts.hpp"
 #include "relations/kinematics.hpp"
 
@@ -194,6 +199,137 @@ TEST(ContactFrame, ReversedContactFlipsTheFreeDirections) {
   EXPECT_EQ(canonical_free(frame, free_elementary_motions(back.patches, frame), {}),
             (std::set<std::string>{"T+X", "T-X", "T+Y", "T-Y", "T-Z", "R+Z", "R-Z"}));
   EXPECT_EQ(classify(back, false), Category::plane);
+}
+
+// ---- the generated datasets' ground truth (build/datasets, written by asm-datasets) -----------
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kDatasets = fs::path(ASMPLAN_BINARY_DIR) / "datasets";
+
+json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) {
+    ADD_FAILURE() << file << " missing: build the asmplan_generated_datasets target";
+    return json::object();
+  }
+  return json::parse(in);
+}
+
+/// A free motion as a world direction and its kind, to compare results in different frames.
+struct WorldMotion {
+  bool rotation;
+  Eigen::Vector3d direction;
+};
+
+std::vector<WorldMotion> world_motions(const Eigen::Matrix3d& axes, const std::vector<std::string>& names) {
+  std::vector<WorldMotion> out;
+  for (const auto& name : names) {
+    const int axis = name[2] - 'x';
+    out.push_back({name[1] == 'R', (name[0] == '+' ? 1.0 : -1.0) * axes.col(axis)});
+  }
+  return out;
+}
+
+/// Same motions up to the frame: every one of `a` matches one of `b` (same kind, same direction).
+bool same_motions(const std::vector<WorldMotion>& a, const std::vector<WorldMotion>& b) {
+  if (a.size() != b.size()) return false;
+  return std::all_of(a.begin(), a.end(), [&](const WorldMotion& m) {
+    return std::any_of(b.begin(), b.end(), [&](const WorldMotion& n) {
+      return m.rotation == n.rotation && m.direction.dot(n.direction) > 1.0 - 1e-9;
+    });
+  });
+}
+
+std::vector<std::string> free_names(const std::array<bool, 12>& free) {
+  std::vector<std::string> out;
+  for (std::size_t j = 0; j < 12; ++j)
+    if (free[j]) out.emplace_back(kMotionNames[j]);
+  return out;
+}
+
+int part_named(const geometry::Assembly& assembly, const std::string& name) {
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
+    if (assembly.parts[i].name == name) return static_cast<int>(i);
+  ADD_FAILURE() << "no part " << name;
+  return -1;
+}
+
+/// Contacts, categories, both DoCs, frame origins and free motions of a generated dataset against
+/// its expected.json; returns the number of contacts compared.
+std::size_t expect_matches_ground_truth(const fs::path& folder) {
+  const json expected = read_json(folder / "expected.json");
+  if (expected.empty()) return 0;
+  const auto assembly = geometry::load_assembly(folder / "assembly.json");
+  const double mm = geometry::millimetres_per_unit(expected["unit"].get<std::string>()).value();
+  const ContactResult result = find_contacts(assembly);
+  EXPECT_TRUE(result.findings.empty()) << folder << ": " << result.findings.front().message;
+  EXPECT_EQ(result.pairs.size(), expected["contacts"].size()) << folder;
+  for (const auto& e : expected["contacts"]) {
+    const int i = part_named(assembly, e["reference"]), k = part_named(assembly, e["moving"]);
+    const std::string where = folder.filename().string() + " " + e["reference"].get<std::string>() + "-" +
+                              e["moving"].get<std::string>();
+    // find_contacts reports each pair once, lower index as reference; the other role is reversed().
+    const auto stored = std::find_if(result.pairs.begin(), result.pairs.end(), [&](const PairContact& c) {
+      return c.reference == std::min(i, k) && c.moving == std::max(i, k);
+    });
+    if (stored == result.pairs.end()) {
+      ADD_FAILURE() << where << ": no contact found";
+      continue;
+    }
+    const PairContact contact = i < k ? *stored : reversed(*stored);
+    const PairContact* found = &contact;
+    const bool threaded = geometry::is_threaded(assembly.parts[static_cast<std::size_t>(i)].label) ||
+                          geometry::is_threaded(assembly.parts[static_cast<std::size_t>(k)].label);
+    const Category category = classify(*found, threaded);
+    const Frame frame = contact_frame(*found);
+    const auto free = free_elementary_motions(found->patches, frame);
+    EXPECT_EQ(to_string(category), e["category"].get<std::string>()) << where;
+    EXPECT_EQ(table_doc_of(*found, category, free), e["doc_table"].get<int>()) << where;
+    EXPECT_EQ(kinematic_doc(free), e["doc_kinematic"].get<int>()) << where;
+    if (!e.contains("frame")) continue;
+    Eigen::Matrix3d axes;
+    for (int a = 0; a < 3; ++a)
+      for (int r = 0; r < 3; ++r) axes(r, a) = e["frame"][std::string(1, static_cast<char>('x' + a))][r].get<double>();
+    Eigen::Vector3d origin;
+    for (int r = 0; r < 3; ++r) origin[r] = e["frame"]["origin"][r].get<double>() * mm;
+    // The ground truth weights the centroid by smooth areas; planar patches here have the mesh
+    // overlap's area (a 32-gon annulus beside a cylinder moves the origin by ~1e-4 of the size).
+    EXPECT_LT((frame.origin - origin).norm(), 1e-3 * assembly.parts[0].bbox.diagonal().norm()) << where;
+    EXPECT_TRUE(same_motions(world_motions(frame.axes, free_names(free)),
+                             world_motions(axes, e["free_motions"].get<std::vector<std::string>>())))
+        << where;
+  }
+  return expected["contacts"].size();
+}
+
+TEST(GeneratedDatasets, EveryPrimitiveCaseMatchesItsGroundTruth) {
+  const json index = read_json(kDatasets / "primitives" / "index.json");
+  ASSERT_TRUE(index.contains("cases"));
+  EXPECT_EQ(index["cases"].size(), 40U);
+  for (const auto& c : index["cases"])
+    EXPECT_EQ(expect_matches_ground_truth(kDatasets / "primitives" / c["name"].get<std::string>()), 1U) << c["name"];
+}
+
+TEST(GeneratedDatasets, ChainsawContactsMatchTheGroundTruth) {
+  EXPECT_EQ(expect_matches_ground_truth(kDatasets / "chainsaw"), 26U);
+}
+
+TEST(FactoryInsertion, RoundPegIsACylinderAndRectangularPegFourPlanes) {
+  const fs::path factory = fs::path(ASMPLAN_SOURCE_DIR) / "datasets" / "factory_insertion";
+  for (const auto& [file, category, doc] :
+       {std::tuple{"round_peg.json", Category::cylinder, 8}, std::tuple{"rectangular_peg.json", Category::four_planes, 10}}) {
+    SCOPED_TRACE(file);
+    const auto result = find_contacts(geometry::load_assembly(factory / file));
+    EXPECT_TRUE(result.findings.empty());
+    ASSERT_EQ(result.pairs.size(), 1U);
+    const Category found = classify(result.pairs[0], false);
+    EXPECT_EQ(found, category) << to_string(found);
+    const auto free = free_elementary_motions(result.pairs[0].patches, contact_frame(result.pairs[0]));
+    EXPECT_EQ(table_doc_of(result.pairs[0], found, free), doc);
+    EXPECT_EQ(kinematic_doc(free), doc);
+  }
 }
 
 }  // namespace
