@@ -52,7 +52,8 @@ constexpr double kFlatEdgeAngle = 0.5 * std::numbers::pi / 180.0;
 constexpr double kMaxOffsetScale = 4.0;
 // Samples per cluster of the sweep's culling tree.
 constexpr std::size_t kClusterSize = 32;
-// Rays per closest_hits call; a blocked direction stops after the first chunk that enters.
+// Rays per batch (occlusion pass, then closest hits for the rays that hit); a blocked direction
+// stops after the first batch with an entering hit.
 constexpr std::size_t kRayChunk = 256;
 // A ray is followed through at most this many ignored hits (exits, thread flanks); modelled
 // threads give two per pitch. A ray still going after that counts as blocked (conservative).
