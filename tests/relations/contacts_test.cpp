@@ -138,6 +138,19 @@ TEST(FindContacts, PegIn96GonHoleIsOneCylinderPatchAndNoFacets) {
   }
 }
 
+TEST(FindContacts, ShaftInACradleIsAHalfRing) {
+  const auto result =
+      find_contacts(two_parts(testing::cradle(12.0, 10.0, 5.0, 0.0, 20.0, 24), geometry::cylinder(5.0, -5.0, 25.0, 40)));
+  ASSERT_EQ(result.pairs.size(), 1U);
+  ASSERT_EQ(result.pairs[0].patches.size(), 1U);
+  const Patch& p = result.pairs[0].patches[0];
+  EXPECT_EQ(p.kind, Patch::Kind::cylinder);
+  EXPECT_TRUE(p.moving_is_shaft);
+  EXPECT_NEAR(p.angular_extent, kPi, 1e-9);
+  EXPECT_NEAR(p.area, kPi * 5.0 * 20.0, 1e-6);
+  for (const auto& q : p.points) EXPECT_LE(q.y(), 1e-9);  // samples on the lower half only
+}
+
 TEST(FindContacts, ScrewHeadGivesAnAnnulusBesideTheCylinderInOneRegion) {
   const Mesh screw = merged({geometry::cylinder(5.0, -5.0, 10.0, 40), geometry::cylinder(8.0, 10.0, 13.0, 40)});
   const auto result = find_contacts(two_parts(geometry::tube(5.0, 15.0, 0.0, 10.0, 96), screw));
