@@ -46,8 +46,10 @@ double default_tolerance(const geometry::Part& a, const geometry::Part& b);
  * explained by the cylinder). Patch order: cylinders first, then planes, by the lowest triangle indices involved
  * (independent of pose and scale). Regions: patches closer than eps (vertices and edge midpoints
  * against the other patch's polygon or cylinder band) are one region.
- * Interference: vertices and surface samples of one part deeper than eps inside the other give a
- * finding "interference"; the pair's contacts, if any, are still reported.
+ * Interference (relations/interference.hpp): a vertex of one part, or a probe between two
+ * consecutive crossings of one of its edges with the other's surface, deeper than eps inside the
+ * other part gives a finding "interference" with the largest depth; the pair's contacts, if any,
+ * are still reported.
  * Pairs are analysed in parallel (oneTBB); the output does not depend on the thread count.
  */
 ContactResult find_contacts(const geometry::Assembly& assembly, const ContactOptions& options = {});
