@@ -10,7 +10,7 @@ PACKAGES := cmake ninja-build g++ make pkg-config \
   libnlopt-cxx-dev libboost-graph-dev libtbb-dev nlohmann-json3-dev libcli11-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
 
-SAMPLE := datasets/chainsaw/assembly.json
+SAMPLE   = $(BUILD)/datasets/chainsaw/assembly.json
 
 .PHONY: all deps configure build run test bench clean
 
@@ -34,9 +34,13 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
+# The main job on the bundled sample: inspect the generated chainsaw, compute its relations, plan it.
 run: build
 	@mkdir -p $(OUT)
-	$(BUILD)/apps/asm-relations $(BUILD)/datasets/chainsaw/assembly.json --inspect
+	$(BUILD)/apps/asm-relations $(SAMPLE) --inspect
+	$(BUILD)/apps/asm-relations $(SAMPLE) -o $(OUT)/relations.json --csv $(OUT)/matrices --dot $(OUT)/parts.dot
+	$(BUILD)/apps/asm-sequence $(OUT)/relations.json -o $(OUT)/plan.json --pareto $(OUT)/pareto.csv
+	@echo "wrote $(OUT)/relations.json, $(OUT)/matrices/, $(OUT)/parts.dot, $(OUT)/plan.json, $(OUT)/pareto.csv" >&2
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

@@ -6,8 +6,6 @@ add_executable(asm-relations asm_relations.cpp)
 target_link_libraries(asm-relations PRIVATE asmplan_cli asmplan_relations asmplan_geometry
   nlohmann_json::nlohmann_json asmplan_warnings TBB::tbb)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/asm_sequence.cpp)
-  add_executable(asm-sequence asm_sequence.cpp)
-  target_link_libraries(asm-sequence PRIVATE asmplan_cli asmplan_sequencing asmplan_relations_model
-    nlohmann_json::nlohmann_json asmplan_warnings TBB::tbb)
-endif()
+add_executable(asm-sequence asm_sequence.cpp)
+target_link_libraries(asm-sequence PRIVATE asmplan_cli asmplan_sequencing asmplan_relations_model
+  nlohmann_json::nlohmann_json asmplan_warnings TBB::tbb)

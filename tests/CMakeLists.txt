@@ -18,8 +18,11 @@ asmplan_module_tests(relations asmplan_relations asmplan_geometry nlohmann_json:
 asmplan_module_tests(sequencing asmplan_sequencing asmplan_relations_model TBB::tbb)
 asmplan_module_tests(apps asmplan_cli)
 
+# Tests read the generated datasets (build/datasets) and run the built tools.
+add_dependencies(geometry_tests asmplan_generated_datasets)
+add_dependencies(relations_tests asmplan_generated_datasets)
+add_dependencies(apps_tests asm-relations asm-sequence asmplan_generated_datasets)
+
 if(ASMPLAN_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-add_dependencies(apps_tests asm-relations)
-add_dependencies(apps_tests asm-sequence)
