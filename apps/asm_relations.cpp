@@ -44,15 +44,8 @@ struct Options {
   bool compare = false, inspect = false, json = false;
 };
 
-/// The folder an output goes into must exist (write_atomically's rule), checked before the analysis
-/// runs so a typo costs nothing and the error stays the only line on stderr.
 void check_writable(const std::optional<std::string>& path, const char* option) {
-  if (!path || *path == "-") return;
-  const std::filesystem::path target(*path);
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw InputError(std::string(option) + ": cannot write " + *path + ": directory " + dir.string() + " does not exist");
+  if (path && *path != "-") cli::require_output_directory(*path, option);
 }
 
 /// Options CLI11 cannot check alone; thrown before anything is read, so nothing is written.
@@ -175,7 +168,7 @@ int main(int argc, char** argv) {
     app.add_option("--unit", o.unit, "unit of the input numbers, overriding the file or manifest")
         ->check(CLI::IsMember({"m", "cm", "mm", "in"}));
     inspect->excludes(output)->excludes(csv)->excludes(dot)->excludes(compare);
-    app.parse(argc, argv);
+    if (!cli::parse(app, argc, argv)) return 0;
 
     const std::vector<relations::NamedInput> inputs = relations::expand_inputs(o.inputs);
     validate(o, inputs.size());

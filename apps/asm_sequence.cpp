@@ -38,12 +38,8 @@ Feasibility parse_feasibility(const std::string& text) {
 }
 
 /// Fails before a long run rather than after it when an output cannot be written.
-void check_writable(const std::string& path) {
-  if (path.empty()) return;
-  const std::filesystem::path dir = std::filesystem::path(path).has_parent_path() ? std::filesystem::path(path).parent_path() : ".";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw InputError("cannot write " + path + ": directory " + dir.string() + " does not exist");
+void check_writable(const std::string& path, const char* option) {
+  if (!path.empty()) cli::require_output_directory(path, option);
 }
 
 void print_progress(std::size_t done, std::size_t total, std::size_t available) {
@@ -71,7 +67,7 @@ int run(int argc, char** argv) {
   app.add_option("--seed", options.seed, "seed; trial t runs from (seed, t)")->capture_default_str();
   app.add_option("--threads", threads, "worker threads (default: all cores); results do not depend on it")
       ->each([&](const std::string&) { threads_given = true; });
-  app.parse(argc, argv);
+  if (!cli::parse(app, argc, argv)) return 0;
 
   options.algorithm = parse_algorithm(algorithm);
   options.init = parse_init(init);
@@ -79,8 +75,8 @@ int run(int argc, char** argv) {
   if (options.population < 4) throw InputError("--population must be at least 4, got " + std::to_string(options.population));
   if (threads_given && threads == 0) throw InputError("--threads must be at least 1");
   options.threads = threads;
-  check_writable(output);
-  check_writable(pareto);
+  check_writable(output, "-o");
+  check_writable(pareto, "--pareto");
   ProblemOptions problem_options;
   problem_options.feasibility = parse_feasibility(feasibility);
   problem_options.objectives = parse_objectives(objectives);
