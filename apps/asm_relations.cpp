@@ -70,11 +70,17 @@ void progress_line(const std::string& input, std::string_view stage, std::string
   std::cerr << "asm-relations: " << input << ": " << stage << ": " << summary << " (" << time << ")\n";
 }
 
+void warning_line(const std::string& input, const std::string& message) {
+  std::cerr << "asm-relations: warning: " << input << ": " << message << "\n";
+}
+
 geometry::Assembly load(const relations::NamedInput& input, const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   geometry::Assembly assembly = geometry::load_assembly(input.path, geometry::LoadOptions{o.unit});
   progress_line(input.name, "load", std::to_string(assembly.parts.size()) + " parts, read in " + assembly.source_unit,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  for (const auto& finding : assembly.findings)
+    if (finding.kind == "unit") warning_line(input.name, finding.message);
   return assembly;
 }
 
@@ -85,9 +91,14 @@ relations::RelationSet analyse(const relations::NamedInput& input, const Options
   if (o.tolerance) options.tolerance = *o.tolerance * *geometry::millimetres_per_unit(assembly.source_unit);
   options.method = o.method == "kinematic" ? relations::DocMethod::kinematic : relations::DocMethod::table;
   options.world_frame = o.frame == "world";
-  return relations::analyze(assembly, options, [&](std::string_view stage, std::string_view summary, double seconds) {
-    progress_line(input.name, stage, summary, seconds);
-  });
+  relations::RelationSet result =
+      relations::analyze(assembly, options, [&](std::string_view stage, std::string_view summary, double seconds) {
+        progress_line(input.name, stage, summary, seconds);
+      });
+  // SPEC 3: interference is a warning naming both parts and the depth, never silently a contact.
+  for (const auto& finding : result.findings)
+    if (finding.kind == "interference") warning_line(input.name, finding.message);
+  return result;
 }
 
 int run_inspect(const std::vector<relations::NamedInput>& inputs, const Options& o) {

@@ -11,6 +11,10 @@ namespace asmplan::relations {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
+/// Directions carrying less than this share of the planar contact area do not name the category:
+/// a tessellated fillet or chamfer strip along an edge adds a sliver at a new angle that the CAD
+/// intent (a pocket, a groove) does not have. The kinematic method still tests every patch.
+constexpr double kNegligibleAreaShare = 0.01;
 
 /// Planar normals grouped by direction: a normal joins the first group whose area-weighted mean
 /// direction is within the parallel angle (a mean, not the first member, so a face split into
@@ -103,7 +107,10 @@ Category category_of(const std::vector<Patch>& patches, bool threaded_pair, doub
   if (std::any_of(patches.begin(), patches.end(), [](const Patch& p) { return p.kind == Patch::Kind::cylinder; }))
     return threaded_pair ? Category::screw_hole : Category::cylinder;
   const double cos_tol = std::cos(parallel_angle_deg * kDegree);
-  const auto dirs = directions(patches, cos_tol);
+  auto dirs = directions(patches, cos_tol);
+  double total_area = 0.0;
+  for (const Direction& d : dirs) total_area += d.area;
+  std::erase_if(dirs, [&](const Direction& d) { return d.area < kNegligibleAreaShare * total_area; });
   const std::size_t count = dirs.size();
   if (count == 2 && dirs[0].mean().dot(dirs[1].mean()) <= -cos_tol) return Category::other;  // clamped
   switch (count) {

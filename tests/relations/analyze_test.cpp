@@ -180,6 +180,12 @@ TEST(Analyze, AsapBeamTouchesOnlyWhereBeamsMeet) {
     if (c.reference < c.moving) pairs.insert({rs.parts[c.reference].name, rs.parts[c.moving].name});
   EXPECT_EQ(pairs, (std::set<std::pair<std::string, std::string>>{{"0", "2"}, {"1", "3"}, {"2", "6"}, {"3", "6"}}));
   EXPECT_TRUE(std::none_of(rs.findings.begin(), rs.findings.end(), [](const auto& f) { return f.kind == "isolated"; }));
+  // Every joint is a tenon in a blind mortise; the rounded rims add sub-1 % slivers that must not
+  // turn the pocket into `other`.
+  for (const auto& c : rs.contacts) {
+    EXPECT_EQ(c.category, Category::five_planes) << rs.parts[c.reference].name << "-" << rs.parts[c.moving].name;
+    EXPECT_EQ(c.doc_table, 11);
+  }
 }
 
 class Chainsaw : public ::testing::Test {

@@ -155,6 +155,20 @@ TEST(Classify, RegionRuleComparesTheWholeContactWithEachRegion) {
   EXPECT_EQ(table_doc_of(contact, category, {}), 11);
 }
 
+TEST(CategoryOf, AFilletSliverDoesNotAddADirection) {
+  // A blind pocket (five unit faces) whose rounded rim adds a strip tilted by 20 degrees: below 1 %
+  // of the planar area it does not name the category; at 5 % it is a sixth direction.
+  std::vector<Patch> patches;
+  for (const Eigen::Vector3d& n : std::vector<Eigen::Vector3d>{{0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}})
+    patches.push_back(square(-0.5 * n, n));
+  Patch sliver = square({0.5, 0, 0.5}, {1, 0, std::tan(20.0 * std::numbers::pi / 180.0)});
+  sliver.area = 0.04;
+  patches.push_back(sliver);
+  EXPECT_EQ(category_of(patches, false), Category::five_planes);
+  patches.back().area = 0.25;
+  EXPECT_EQ(category_of(patches, false), Category::other);
+}
+
 TEST(CategoryOf, CountsDirectionsWithinTheParallelAngle) {
   auto plane_patch = [](const Eigen::Vector3d& n) {
     Patch p;
