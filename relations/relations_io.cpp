@@ -523,16 +523,6 @@ std::string dot_escape(const std::string& text) {
   return out;
 }
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 void write_file(const std::filesystem::path& path, const std::string& content) {
   const std::filesystem::path temp = path.string() + ".tmp";
   {
@@ -550,6 +540,16 @@ void write_file(const std::filesystem::path& path, const std::string& content) {
 }
 
 }  // namespace
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
 
 std::string mask_to_hex(const std::vector<std::uint64_t>& words, std::size_t bits) {
   const std::size_t digits = std::max<std::size_t>(1, (bits + 3) / 4);

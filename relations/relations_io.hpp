@@ -47,6 +47,10 @@ void write_relations_csv(const RelationSet& relations, const std::filesystem::pa
 /// and table/kinematic DoC) in Graphviz DOT.
 std::string part_graph_dot(const RelationSet& relations);
 
+/// One CSV cell: `text` as it is, or in double quotes (inner quotes doubled) when it holds a comma,
+/// a double quote or a newline.
+std::string csv_field(const std::string& text);
+
 /// Bitmask helpers of the file's hex encoding: the mask as one hexadecimal number, bit b = entry b.
 std::string mask_to_hex(const std::vector<std::uint64_t>& words, std::size_t bits);
 

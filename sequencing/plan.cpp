@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "relations/relations_io.hpp"
 #include "sequencing/availability.hpp"
 
 namespace asmplan::sequencing {
@@ -99,16 +100,6 @@ std::string number_text(double value) {
   return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
 }
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 std::optional<Eigen::Vector3d> insertion_direction(const relations::RelationSet& rs, const Order& order, std::size_t position) {
@@ -181,7 +172,7 @@ std::string pareto_csv(const AssemblyProblem& problem, const TrialsResult& resul
   for (const auto& member : result.pareto) {
     std::string names;
     for (int k : member.x) names += (names.empty() ? "" : " ") + name_of(problem, k);
-    out << csv_field(names);
+    out << relations::csv_field(names);
     for (double f : member.e.f) out << ',' << number_text(f);
     out << '\n';
   }

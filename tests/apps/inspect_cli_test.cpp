@@ -1,86 +1,24 @@
 // End-to-end checks of `asm-relations INPUT --inspect [--json] [--unit U]` (the built binary).
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 #include <string>
+
+#include "tests/apps/cli_harness.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using asmplan::cli_testing::kBoxObj;
+using asmplan::cli_testing::Result;
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
 
-const fs::path kBinary = fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations";
-
-/// A 10 x 20 x 30 box (mm) with its corner at the origin, as an indexed OBJ object.
-const char* const kBoxObj =
-    "o block\n"
-    "v 0 0 0\nv 10 0 0\nv 10 20 0\nv 0 20 0\nv 0 0 30\nv 10 0 30\nv 10 20 30\nv 0 20 30\n"
-    "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
-
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-class InspectCli : public ::testing::Test {
+class InspectCli : public asmplan::cli_testing::CliHarness {
  protected:
-  void SetUp() override {
-    static int counter = 0;
-    root_ = fs::temp_directory_path() / ("asmplan-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "in");
-    fs::create_directories(root_ / "capture");
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path input(const std::string& name, const std::string& content) const {
-    std::ofstream(root_ / "in" / name, std::ios::binary) << content;
-    return root_ / "in" / name;
-  }
-  static std::string slurp(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  /// Runs the binary from inside the inputs folder, so a stray output file would show up there.
-  Result run(const std::string& arguments) const {
-    const std::string command = "cd '" + (root_ / "in").string() + "' && '" + kBinary.string() + "' " + arguments + " > '" +
-                                (root_ / "capture" / "out").string() + "' 2> '" + (root_ / "capture" / "err").string() + "'";
-    const int status = std::system(command.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(root_ / "capture" / "out");
-    r.err = slurp(root_ / "capture" / "err");
-    return r;
-  }
-  std::set<std::string> input_files() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(root_ / "in")) names.insert(entry.path().filename().string());
-    return names;
-  }
-  /// Exit 2, one line "asm-relations: error: ..." containing `fragment`, nothing on stdout, no new file.
-  void expect_bad_input(const std::string& arguments, const std::string& fragment) const {
-    const std::set<std::string> before = input_files();
-    const Result r = run(arguments);
-    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.err;
-    EXPECT_THAT(r.err, StartsWith("asm-relations: error: ")) << arguments;
-    EXPECT_THAT(r.err, HasSubstr(fragment)) << arguments;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_EQ(input_files(), before) << arguments;
-  }
-  fs::path root_;
+  InspectCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations", "inspect-cli") {}
 };
 
 TEST_F(InspectCli, PrintsThePartsTable) {

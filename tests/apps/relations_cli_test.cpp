@@ -1,96 +1,32 @@
 // End-to-end checks of `asm-relations INPUT... [-o] [--csv] [--dot] [--compare] ...` (the built binary).
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <string>
+
+#include "tests/apps/cli_harness.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using asmplan::cli_testing::kBoxObj;
+using asmplan::cli_testing::lines;
+using asmplan::cli_testing::quoted;
+using asmplan::cli_testing::Result;
+using asmplan::cli_testing::slurp;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-const fs::path kBinary = fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations";
 const fs::path kDatasets = fs::path(ASMPLAN_BINARY_DIR) / "datasets";
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// The path in single quotes for the shell; appended piecewise (GCC 12 reports a false -Wrestrict
-/// on "'" + string).
-std::string quoted(const fs::path& path) {
-  std::string out = "'";
-  out += path.string();
-  out += "'";
-  return out;
-}
-
-std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
-
-class RelationsCli : public ::testing::Test {
+class RelationsCli : public asmplan::cli_testing::CliHarness {
  protected:
-  void SetUp() override {
-    static int counter = 0;
-    root_ = fs::temp_directory_path() / ("asmplan-relations-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "work");
-    fs::create_directories(root_ / "capture");
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  RelationsCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations", "relations-cli") {}
 
-  fs::path work(const std::string& name) const { return root_ / "work" / name; }
-
-  /// Runs the binary inside the work folder, so relative outputs (and any stray file) land there.
-  Result run(const std::string& arguments) const {
-    const std::string command = "cd '" + (root_ / "work").string() + "' && '" + kBinary.string() + "' " + arguments +
-                                " > '" + (root_ / "capture" / "out").string() + "' 2> '" +
-                                (root_ / "capture" / "err").string() + "'";
-    const int status = std::system(command.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(root_ / "capture" / "out");
-    r.err = slurp(root_ / "capture" / "err");
-    return r;
-  }
-  std::set<std::string> work_files() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::recursive_directory_iterator(root_ / "work"))
-      names.insert(fs::relative(entry.path(), root_ / "work").string());
-    return names;
-  }
-  /// Exit 2, one line "asm-relations: error: ..." containing `fragment`, nothing on stdout, the
-  /// work folder unchanged (no output, no temporary left behind).
-  void expect_bad_input(const std::string& arguments, const std::string& fragment) const {
-    const std::set<std::string> before = work_files();
-    const Result r = run(arguments);
-    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.err;
-    EXPECT_THAT(r.err, StartsWith("asm-relations: error: ")) << arguments;
-    EXPECT_THAT(r.err, HasSubstr(fragment)) << arguments;
-    EXPECT_EQ(lines(r.err), 1U) << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_EQ(work_files(), before) << arguments;
-  }
   static std::string primitive(const std::string& name) { return quoted(kDatasets / "primitives" / name / "assembly.json"); }
-
-  fs::path root_;
 };
 
 TEST_F(RelationsCli, ChainsawWritesJsonCsvAndDot) {
@@ -174,10 +110,7 @@ TEST_F(RelationsCli, CompareAcrossADirectoryOfAssemblies) {
 }
 
 TEST_F(RelationsCli, SinglePartAndSeparatePartsAreWellFormedResults) {
-  std::ofstream(work("block.obj")) << "o block\n"
-                                      "v 0 0 0\nv 10 0 0\nv 10 20 0\nv 0 20 0\nv 0 0 30\nv 10 0 30\nv 10 20 30\nv 0 20 30\n"
-                                      "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\n"
-                                      "f 4 1 5\nf 4 5 8\n";
+  input("block.obj", kBoxObj);
   const Result single = run("block.obj -o -");
   ASSERT_EQ(single.exit_code, 0) << single.err;
   const auto doc = nlohmann::json::parse(single.out);
@@ -185,14 +118,14 @@ TEST_F(RelationsCli, SinglePartAndSeparatePartsAreWellFormedResults) {
   EXPECT_EQ(doc["findings"][0]["kind"], "single_part");
 
   // The same box twice, 20 mm apart: two parts, nothing touching.
-  std::string two = slurp(work("block.obj"));
+  std::string two = kBoxObj;
   two += "o other\n";
   for (const char* v : {"v 30 0 0\n", "v 40 0 0\n", "v 40 20 0\n", "v 30 20 0\n", "v 30 0 30\n", "v 40 0 30\n",
                         "v 40 20 30\n", "v 30 20 30\n"})
     two += v;
   two += "f 9 12 11\nf 9 11 10\nf 13 14 15\nf 13 15 16\nf 9 10 14\nf 9 14 13\nf 10 11 15\nf 10 15 14\nf 11 12 16\n"
          "f 11 16 15\nf 12 9 13\nf 12 13 16\n";
-  std::ofstream(work("apart.obj")) << two;
+  input("apart.obj", two);
   const Result apart = run("apart.obj");
   ASSERT_EQ(apart.exit_code, 0) << apart.err;
   EXPECT_THAT(apart.out, HasSubstr("2 parts, 0 contacting pairs"));
@@ -218,7 +151,7 @@ TEST_F(RelationsCli, ImpossibleOptionsExitTwoWithOneLine) {
 }
 
 TEST_F(RelationsCli, FailuresLeaveExistingOutputsUntouched) {
-  std::ofstream(work("relations.json")) << "old";
+  input("relations.json", "old");
   expect_bad_input("absent.stl -o relations.json", "absent.stl: no such file");
   EXPECT_EQ(slurp(work("relations.json")), "old");
   expect_bad_input(primitive("plane_r0_mm") + " -o missing/relations.json", "missing");

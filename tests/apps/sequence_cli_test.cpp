@@ -1,34 +1,29 @@
 // End-to-end checks of `asm-sequence` (the built binary): outputs, determinism across --threads,
 // exit codes and one-line messages for bad input and impossible options, no half-written files.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <set>
 #include <string>
+
+#include "tests/apps/cli_harness.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using asmplan::cli_testing::quoted;
+using asmplan::cli_testing::Result;
+using asmplan::cli_testing::slurp;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using Files = std::set<std::string>;
 
-const fs::path kBinary = fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-sequence";
-/// The 14-part fixture, quoted for the shell (built with +=: GCC 12 -Wrestrict false positive on
-/// "'" + std::string at -O3).
-std::string chainsaw_like() {
-  std::string quoted = "'";
-  quoted += ASMPLAN_SOURCE_DIR "/tests/data/chainsaw_like_relations.json";
-  quoted += "'";
-  return quoted;
-}
+/// The 14-part fixture, quoted for the shell.
+std::string chainsaw_like() { return quoted(fs::path(ASMPLAN_SOURCE_DIR) / "tests/data/chainsaw_like_relations.json"); }
 
 /// Three parts, hand-written with only the needed fields; the screw can only follow the pin.
 const char* const kMinimal = R"({
@@ -41,55 +36,9 @@ const char* const kMinimal = R"({
     "free": [[0, 1, 1], [1, 0, 1], [1, 0, 0]],
     "doc": [[0, 8, 0], [8, 0, 10], [0, 10, 0]]}})";
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-class SequenceCli : public ::testing::Test {
+class SequenceCli : public asmplan::cli_testing::CliHarness {
  protected:
-  void SetUp() override {
-    static int counter = 0;
-    root_ = fs::temp_directory_path() / ("asmplan-seq-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "work");
-    fs::create_directories(root_ / "capture");
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path input(const std::string& name, const std::string& content) const {
-    std::ofstream(root_ / "work" / name, std::ios::binary) << content;
-    return root_ / "work" / name;
-  }
-  static std::string slurp(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  /// Runs the binary inside the work folder, so a stray output file would show up there.
-  Result run(const std::string& arguments) const {
-    const std::string command = "cd '" + (root_ / "work").string() + "' && '" + kBinary.string() + "' " + arguments +
-                                " > '" + (root_ / "capture" / "out").string() + "' 2> '" +
-                                (root_ / "capture" / "err").string() + "'";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(root_ / "capture" / "out"), slurp(root_ / "capture" / "err")};
-  }
-  /// Files in the work folder other than the inputs written by the test.
-  std::size_t work_files() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(root_ / "work"), fs::directory_iterator()));
-  }
-  /// A failing run: exit 2, nothing on stdout, one line on stderr naming the problem.
-  void expect_error(const std::string& arguments, const std::string& message) const {
-    const Result r = run(arguments);
-    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.err;
-    EXPECT_TRUE(r.out.empty()) << arguments;
-    EXPECT_THAT(r.err, StartsWith("asm-sequence: error: ")) << arguments;
-    EXPECT_THAT(r.err, HasSubstr(message)) << arguments;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << arguments << "\n" << r.err;
-  }
-
-  fs::path root_;
+  SequenceCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-sequence", "seq-cli") {}
 };
 
 TEST_F(SequenceCli, WritesPlanAndParetoFront) {
@@ -97,7 +46,7 @@ TEST_F(SequenceCli, WritesPlanAndParetoFront) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty());
   EXPECT_THAT(r.err, HasSubstr("asm-sequence: 20/20 trials, 100.0 % available\n"));
-  const auto plan = nlohmann::json::parse(slurp(root_ / "work" / "plan.json"));
+  const auto plan = nlohmann::json::parse(slurp(work("plan.json")));
   EXPECT_EQ(plan["format"], "asmplan.plan");
   EXPECT_EQ(plan["version"], 1);
   EXPECT_TRUE(plan["available"].get<bool>());
@@ -116,9 +65,9 @@ TEST_F(SequenceCli, WritesPlanAndParetoFront) {
   EXPECT_TRUE(plan["statistics"]["difficulty"].contains("std"));
   ASSERT_EQ(plan["steps"].size(), 14U);
   EXPECT_EQ(plan["steps"][1]["insertion"].size(), 3U);
-  const std::string csv = slurp(root_ / "work" / "pareto.csv");
+  const std::string csv = slurp(work("pareto.csv"));
   EXPECT_THAT(csv, StartsWith("order,difficulty,efficiency\nbody "));
-  EXPECT_EQ(work_files(), 2U);  // no temporary files left
+  EXPECT_EQ(work_files(), (Files{"pareto.csv", "plan.json"}));  // no temporary files left
 }
 
 TEST_F(SequenceCli, ChainsawPlansRespectTheDocumentedPrecedences) {
@@ -127,11 +76,11 @@ TEST_F(SequenceCli, ChainsawPlansRespectTheDocumentedPrecedences) {
   const fs::path dataset = fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw";
   const std::string relations_binary = (fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations").string();
   const std::string make_relations = "'" + relations_binary + "' '" + (dataset / "assembly.json").string() + "' -o '" +
-                                     (root_ / "work" / "chainsaw.json").string() + "' 2> /dev/null";
+                                     work("chainsaw.json").string() + "' 2> /dev/null";
   ASSERT_EQ(std::system(make_relations.c_str()), 0);
   const Result r = run("chainsaw.json --trials 20 --generations 200 -o plan.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto plan = nlohmann::json::parse(slurp(root_ / "work" / "plan.json"));
+  const auto plan = nlohmann::json::parse(slurp(work("plan.json")));
   EXPECT_EQ(plan["available_rate"], 1.0);
   EXPECT_EQ(plan["feasibility"], "strict");
   const auto expected = nlohmann::json::parse(slurp(dataset / "expected.json"));
@@ -164,12 +113,12 @@ TEST_F(SequenceCli, OutputDoesNotDependOnThreads) {
     const std::string common = chainsaw_like() + " --trials 16 --generations 40 --seed 7 --algorithm " + algorithm;
     ASSERT_EQ(run(common + " --threads 1 -o one.json --pareto one.csv").exit_code, 0);
     ASSERT_EQ(run(common + " --threads 2 -o two.json --pareto two.csv").exit_code, 0);
-    EXPECT_EQ(slurp(root_ / "work" / "one.json"), slurp(root_ / "work" / "two.json")) << algorithm;
-    EXPECT_EQ(slurp(root_ / "work" / "one.csv"), slurp(root_ / "work" / "two.csv")) << algorithm;
+    EXPECT_EQ(slurp(work("one.json")), slurp(work("two.json"))) << algorithm;
+    EXPECT_EQ(slurp(work("one.csv")), slurp(work("two.csv"))) << algorithm;
   }
   // A different seed gives another run (the statistics differ).
   ASSERT_EQ(run(chainsaw_like() + " --trials 16 --generations 40 --seed 8 -o other.json").exit_code, 0);
-  EXPECT_NE(slurp(root_ / "work" / "other.json"), slurp(root_ / "work" / "one.json"));
+  EXPECT_NE(slurp(work("other.json")), slurp(work("one.json")));
 }
 
 TEST_F(SequenceCli, ProductWithoutAvailableOrderIsReportedNotAnError) {
@@ -178,7 +127,7 @@ TEST_F(SequenceCli, ProductWithoutAvailableOrderIsReportedNotAnError) {
   input("isolated.json", isolated);
   const Result r = run("isolated.json --trials 3 --generations 5 -o plan.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto plan = nlohmann::json::parse(slurp(root_ / "work" / "plan.json"));
+  const auto plan = nlohmann::json::parse(slurp(work("plan.json")));
   EXPECT_FALSE(plan["available"].get<bool>());
   EXPECT_EQ(plan["available_rate"], 0.0);
   EXPECT_EQ(plan["available_order_exists"], false);
@@ -202,7 +151,8 @@ TEST_F(SequenceCli, BadInputExitsTwoWithOneLine) {
   short_doc.replace(short_doc.find("[[0, 8, 0], [8, 0, 10], [0, 10, 0]]"), 35, "[[0, 8, 0], [8, 0, 10]]");
   input("short.json", short_doc);
   expect_error("short.json", "short.json: matrices.doc has 2 rows, expected 3 (one per part)");
-  EXPECT_EQ(work_files(), 5U);  // the inputs only
+  // The inputs only.
+  EXPECT_EQ(work_files(), (Files{"bases.json", "broken.json", "minimal.json", "plan.json", "short.json"}));
 }
 
 TEST_F(SequenceCli, ImpossibleOptionsExitTwoWithOneLine) {
@@ -218,19 +168,19 @@ TEST_F(SequenceCli, ImpossibleOptionsExitTwoWithOneLine) {
   expect_error("minimal.json --threads 0", "--threads must be at least 1");
   expect_error("minimal.json --trials many", "--trials");
   expect_error("", "relations is required");
-  EXPECT_EQ(work_files(), 1U);
+  EXPECT_EQ(work_files(), (Files{"minimal.json"}));
 }
 
 TEST_F(SequenceCli, FailedWriteLeavesNoFile) {
   input("minimal.json", kMinimal);
   expect_error("minimal.json --trials 1 --generations 2 -o nowhere/plan.json", "nowhere");
-  EXPECT_FALSE(fs::exists(root_ / "work" / "nowhere"));
+  EXPECT_FALSE(fs::exists(work("nowhere")));
   // An existing plan is kept whole when a later run fails before writing.
   ASSERT_EQ(run("minimal.json --trials 1 --generations 2 -o plan.json").exit_code, 0);
-  const std::string before = slurp(root_ / "work" / "plan.json");
+  const std::string before = slurp(work("plan.json"));
   expect_error("minimal.json --trials 0 -o plan.json", "--trials");
-  EXPECT_EQ(slurp(root_ / "work" / "plan.json"), before);
-  EXPECT_EQ(work_files(), 2U);
+  EXPECT_EQ(slurp(work("plan.json")), before);
+  EXPECT_EQ(work_files(), (Files{"minimal.json", "plan.json"}));
 }
 
 }  // namespace

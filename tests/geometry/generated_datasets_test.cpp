@@ -8,7 +8,6 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <set>
 
 #include "datasets/chainsaw.hpp"
@@ -18,6 +17,7 @@
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
 #include "geometry/primitives.hpp"
+#include "tests/geometry/mesh_measures.hpp"
 
 namespace asmplan::datasets {
 namespace {
@@ -26,26 +26,10 @@ using geometry::Mesh;
 using Eigen::Vector3d;
 
 // ---------------------------------------------------------------------------------------------
-// Mesh measures written here on purpose, independent of the library's.
-
-double volume(const Mesh& m) {
-  double v = 0;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) v += m.corner(t, 0).dot(m.corner(t, 1).cross(m.corner(t, 2)));
-  return v / 6.0;
-}
-
-/// Every directed edge appears once and its reverse once: closed, manifold, consistently oriented.
-bool closed_and_oriented(const Mesh& m) {
-  std::map<std::pair<int, int>, int> directed;
-  for (const auto& t : m.triangles)
-    for (std::size_t c = 0; c < 3; ++c) ++directed[{t[c], t[(c + 1) % 3]}];
-  for (const auto& [edge, count] : directed)
-    if (count != 1 || !directed.contains({edge.second, edge.first})) return false;
-  return true;
-}
-
-/// Area of the regular n-gon of circumradius r (the cross-section of a tessellated cylinder).
-double ngon(double r, int n) { return 0.5 * n * r * r * std::sin(2 * std::numbers::pi / n); }
+// Mesh measures of the tests' own, independent of the library's (tests/geometry/mesh_measures.hpp).
+using geometry::testing::closed_and_oriented;
+using geometry::testing::divergence_volume;
+using geometry::testing::ngon_area;
 
 // ---------------------------------------------------------------------------------------------
 // Rays: Moeller-Trumbore; parity for inside tests; first hit for sweeps.
@@ -262,25 +246,25 @@ TEST(ChainsawDataset, EveryPartIsClosedOrientedAndNotSelfIntersecting) {
   for (const Dataset* d : {&coarse(), &fine()})
     for (const auto& p : d->parts) {
       EXPECT_TRUE(closed_and_oriented(p.mesh)) << d->name << " " << p.name;
-      EXPECT_GT(volume(p.mesh), 0.0) << d->name << " " << p.name;
+      EXPECT_GT(divergence_volume(p.mesh), 0.0) << d->name << " " << p.name;
       EXPECT_FALSE(self_intersects(p.mesh)) << d->name << " " << p.name;
     }
 }
 
 TEST(ChainsawDataset, VolumesAreThoseOfTheDrawing) {
   // datasets/chainsaw/README.md: prisms of the tessellated circles (32 bolt, 48 motor segments).
-  const double bolt_hole = ngon(3, 32);
-  const double p1 = 200.0 * 100 * 50 - 60.0 * 100 * 20 - ngon(20, 48) * 25 - 10 * bolt_hole * 15;
-  const double p2 = ngon(20, 48) * 20 + ngon(32, 48) * 6 + ngon(26, 48) * 44;
-  const double p3 = 140.0 * 100 * 14 - ngon(34, 48) * 6 - ngon(26, 48) * 8 - 5 * bolt_hole * 14;
+  const double bolt_hole = ngon_area(3, 32);
+  const double p1 = 200.0 * 100 * 50 - 60.0 * 100 * 20 - ngon_area(20, 48) * 25 - 10 * bolt_hole * 15;
+  const double p2 = ngon_area(20, 48) * 20 + ngon_area(32, 48) * 6 + ngon_area(26, 48) * 44;
+  const double p3 = 140.0 * 100 * 14 - ngon_area(34, 48) * 6 - ngon_area(26, 48) * 8 - 5 * bolt_hole * 14;
   const double p14 = (60.0 * 12 + 20.0 * 58 + 120.0 * 10) * 60 - 5 * bolt_hole * 12;
-  const double cover_bolt = bolt_hole * 26 + ngon(5.5, 32) * 4, foot_bolt = bolt_hole * 24 + ngon(5.5, 32) * 4;
+  const double cover_bolt = bolt_hole * 26 + ngon_area(5.5, 32) * 4, foot_bolt = bolt_hole * 24 + ngon_area(5.5, 32) * 4;
   const Dataset& d = coarse();
   const std::map<std::string, double> expected{{"P1", p1}, {"P2", p2}, {"P3", p3}, {"P14", p14}};
-  for (const auto& [name, v] : expected) EXPECT_NEAR(volume(part_named(d, name).mesh), v, 1e-9 * v) << name;
+  for (const auto& [name, v] : expected) EXPECT_NEAR(divergence_volume(part_named(d, name).mesh), v, 1e-9 * v) << name;
   for (int i = 4; i <= 13; ++i) {
     const double v = i <= 8 ? cover_bolt : foot_bolt;
-    EXPECT_NEAR(volume(assembled_mesh_mm(d, part_named(d, part_id(i)))), v, 1e-9 * v) << i;
+    EXPECT_NEAR(divergence_volume(assembled_mesh_mm(d, part_named(d, part_id(i)))), v, 1e-9 * v) << i;
   }
 }
 
@@ -294,12 +278,12 @@ TEST(ChainsawDataset, FineVariantHasTenTimesTheTrianglesAndTheSameVolumes) {
     EXPECT_EQ(c.label, f.label);
     coarse_triangles += c.mesh.triangles.size();
     fine_triangles += f.mesh.triangles.size();
-    EXPECT_NEAR(volume(f.mesh), volume(c.mesh), 0.01 * volume(c.mesh)) << c.name;
+    EXPECT_NEAR(divergence_volume(f.mesh), divergence_volume(c.mesh), 0.01 * divergence_volume(c.mesh)) << c.name;
     // Finer circles enclose more: solids of revolution grow, parts with holes shrink.
     if (c.name == "P2" || c.label == geometry::TaskLabel::bolt) {
-      EXPECT_GT(volume(f.mesh), volume(c.mesh)) << c.name;
+      EXPECT_GT(divergence_volume(f.mesh), divergence_volume(c.mesh)) << c.name;
     } else {
-      EXPECT_LT(volume(f.mesh), volume(c.mesh)) << c.name;
+      EXPECT_LT(divergence_volume(f.mesh), divergence_volume(c.mesh)) << c.name;
     }
   }
   const double ratio = static_cast<double>(fine_triangles) / static_cast<double>(coarse_triangles);
@@ -401,7 +385,7 @@ TEST(PrimitivesSuite, MeshesAreClosedOrientedAndPlacedWithTheirUnit) {
         for (std::size_t v = 0; v < mm.vertices.size(); ++v)
           worst = std::max(worst, (mm.vertices[v] - p.transform_mm * canonical.vertices[v]).norm());
         EXPECT_LT(worst, 1e-9) << d.name << " " << part.name;
-        EXPECT_NEAR(volume(mm), volume(canonical), 1e-9 * volume(canonical)) << d.name << " " << part.name;
+        EXPECT_NEAR(divergence_volume(mm), divergence_volume(canonical), 1e-9 * divergence_volume(canonical)) << d.name << " " << part.name;
       }
     }
   }
@@ -413,14 +397,14 @@ TEST(PrimitivesSuite, VolumesAreThoseOfTheDrawings) {
       {PrimitiveCase::plane, {80.0 * 60 * 10, 30.0 * 20 * 20}},
       {PrimitiveCase::five_planes, {70.0 * 60 * 25 - 40.0 * 30 * 10, 40.0 * 30 * 20}},
       {PrimitiveCase::four_planes_square_tube, {50.0 * 50 * 40 - 20.0 * 20 * 40, 20.0 * 20 * 60}},
-      {PrimitiveCase::cylinder, {60.0 * 60 * 20 - ngon(8, 96) * 20, ngon(8, 40) * 40}},
-      {PrimitiveCase::screw_hole, {50.0 * 50 * 30 - ngon(5, 32) * 20, ngon(5, 32) * 15 + ngon(9, 32) * 6}},
-      {PrimitiveCase::captured, {ngon(12, 40) * 10 + ngon(6, 40) * 40, (ngon(11, 96) - ngon(6, 96)) * 20}},
+      {PrimitiveCase::cylinder, {60.0 * 60 * 20 - ngon_area(8, 96) * 20, ngon_area(8, 40) * 40}},
+      {PrimitiveCase::screw_hole, {50.0 * 50 * 30 - ngon_area(5, 32) * 20, ngon_area(5, 32) * 15 + ngon_area(9, 32) * 6}},
+      {PrimitiveCase::captured, {ngon_area(12, 40) * 10 + ngon_area(6, 40) * 40, (ngon_area(11, 96) - ngon_area(6, 96)) * 20}},
   };
   for (const auto& [which, volumes] : expected) {
     const Dataset d = primitive(which, primitive_placements()[0]);
-    EXPECT_NEAR(volume(d.parts[0].mesh), volumes.first, 1e-9 * volumes.first) << d.name << " A";
-    EXPECT_NEAR(volume(d.parts[1].mesh), volumes.second, 1e-9 * volumes.second) << d.name << " B";
+    EXPECT_NEAR(divergence_volume(d.parts[0].mesh), volumes.first, 1e-9 * volumes.first) << d.name << " A";
+    EXPECT_NEAR(divergence_volume(d.parts[1].mesh), volumes.second, 1e-9 * volumes.second) << d.name << " B";
   }
 }
 
@@ -550,7 +534,7 @@ TEST(DatasetFiles, LoaderReadsWhatTheGeneratorWrote) {
     EXPECT_EQ(a.parts[a.base_index()].name, "A");
     for (std::size_t i = 0; i < 2; ++i) {
       const Mesh mm = assembled_mesh_mm(d, d.parts[i]);
-      EXPECT_NEAR(a.parts[i].mass.volume, volume(mm), 1e-4 * volume(mm)) << d.name << " " << a.parts[i].name;  // float32 STL
+      EXPECT_NEAR(a.parts[i].mass.volume, divergence_volume(mm), 1e-4 * divergence_volume(mm)) << d.name << " " << a.parts[i].name;  // float32 STL
       EXPECT_LT((a.parts[i].bbox.center() - geometry::bounding_box(mm).center()).norm(), 1e-3) << d.name;
     }
   }
@@ -566,7 +550,7 @@ TEST(DatasetFiles, BuildTreeChainsawLoadsWithTheGeneratorsVolumes) {
   for (const auto& f : a.findings) ADD_FAILURE() << "finding: " << f.part << " " << f.kind << " " << f.message;
   for (const auto& part : a.parts) {
     const Mesh mm = assembled_mesh_mm(coarse(), part_named(coarse(), part.name));
-    EXPECT_NEAR(part.mass.volume, volume(mm), 1e-4 * volume(mm)) << part.name;
+    EXPECT_NEAR(part.mass.volume, divergence_volume(mm), 1e-4 * divergence_volume(mm)) << part.name;
     EXPECT_EQ(part.label, part_named(coarse(), part.name).label) << part.name;
   }
   const auto expected = read_json(manifest.parent_path() / "expected.json");

@@ -136,13 +136,16 @@ void expect_sane(const RelationSet& rs) {
   EXPECT_EQ(rs.contacts.size(), static_cast<std::size_t>(rs.contact.sum()));
 }
 
-TEST(Analyze, FactoryRoundPegIsACylinderRemovableAlongItsAxis) {
-  const RelationSet rs = analyze_file(kSourceDatasets / "factory_insertion/round_peg.json");
+/// A factory_insertion peg (part 1) in its hole (part 0): one contact of `category` with table DoC
+/// `doc`; the peg is free along +z and -z and blocked along +-x and +-y.
+void expect_peg_in_hole(const std::string& file, Category category, int doc) {
+  SCOPED_TRACE(file);
+  const RelationSet rs = analyze_file(kSourceDatasets / "factory_insertion" / file);
   expect_sane(rs);
   const Contact* c = find_contact(rs, 0, 1);
   ASSERT_NE(c, nullptr);
-  EXPECT_EQ(c->category, Category::cylinder);
-  EXPECT_EQ(c->doc_table, 8);
+  EXPECT_EQ(c->category, category);
+  EXPECT_EQ(c->doc_table, doc);
   const Removal& peg = rs.removal[1];
   for (const Vector3d& axis : {Vector3d(Vector3d::UnitZ()), Vector3d(-Vector3d::UnitZ())}) {
     const auto j = find_direction(peg, axis);
@@ -155,20 +158,12 @@ TEST(Analyze, FactoryRoundPegIsACylinderRemovableAlongItsAxis) {
   }
 }
 
+TEST(Analyze, FactoryRoundPegIsACylinderRemovableAlongItsAxis) {
+  expect_peg_in_hole("round_peg.json", Category::cylinder, 8);
+}
+
 TEST(Analyze, FactoryRectangularPegIsFourPlanesRemovableAlongItsAxis) {
-  const RelationSet rs = analyze_file(kSourceDatasets / "factory_insertion/rectangular_peg.json");
-  expect_sane(rs);
-  const Contact* c = find_contact(rs, 0, 1);
-  ASSERT_NE(c, nullptr);
-  EXPECT_EQ(c->category, Category::four_planes);
-  EXPECT_EQ(c->doc_table, 10);
-  const Removal& peg = rs.removal[1];
-  EXPECT_TRUE(peg.free(0, *find_direction(peg, Vector3d::UnitZ())));
-  EXPECT_TRUE(peg.free(0, *find_direction(peg, -Vector3d::UnitZ())));
-  for (const Vector3d& side : {Vector3d(Vector3d::UnitX()), Vector3d(-Vector3d::UnitX()), Vector3d(Vector3d::UnitY()),
-                               Vector3d(-Vector3d::UnitY())}) {
-    EXPECT_FALSE(peg.free(0, *find_direction(peg, side))) << side.transpose();
-  }
+  expect_peg_in_hole("rectangular_peg.json", Category::four_planes, 10);
 }
 
 TEST(Analyze, AsapBeamTouchesOnlyWhereBeamsMeet) {

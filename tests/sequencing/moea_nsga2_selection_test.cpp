@@ -5,15 +5,12 @@
 #include <set>
 
 #include "sequencing/nsga2_selection.hpp"
+#include "moea_fixtures.hpp"
 
 namespace asmplan::sequencing {
 namespace {
 
-std::vector<const Evaluation*> pointers(const std::vector<Evaluation>& population) {
-  std::vector<const Evaluation*> out;
-  for (const auto& e : population) out.push_back(&e);
-  return out;
-}
+using testing::pointers;
 
 const double infinity = std::numeric_limits<double>::infinity();
 

@@ -7,15 +7,12 @@
 
 #include "sequencing/nsga3_selection.hpp"
 #include "sequencing/reference_directions.hpp"
+#include "moea_fixtures.hpp"
 
 namespace asmplan::sequencing {
 namespace {
 
-std::vector<const Evaluation*> pointers(const std::vector<Evaluation>& population) {
-  std::vector<const Evaluation*> out;
-  for (const auto& e : population) out.push_back(&e);
-  return out;
-}
+using testing::pointers;
 
 std::vector<std::size_t> all_indices(std::size_t n) {
   std::vector<std::size_t> out(n);
