@@ -8,19 +8,11 @@
 #include <system_error>
 #include <sstream>
 
+#include "relations/relations_io.hpp"
+
 namespace asmplan::relations {
 
 namespace {
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  return quoted + "\"";
-}
 
 std::string fixed(double value, int digits) {
   char buffer[64];

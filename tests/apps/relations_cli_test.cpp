@@ -133,6 +133,25 @@ TEST_F(RelationsCli, SinglePartAndSeparatePartsAreWellFormedResults) {
   EXPECT_THAT(apart.out, HasSubstr("isolated: part 'other' touches no other part"));
 }
 
+TEST_F(RelationsCli, InterpenetratingPartsAreAWarningNamingBothPartsAndTheDepth) {
+  // The box and a copy moved by (5, 5, 5): they overlap by 5 mm along every axis (SPEC 3).
+  std::string overlap = kBoxObj;
+  overlap += "o intruder\n";
+  for (const char* v : {"v 5 5 5\n", "v 15 5 5\n", "v 15 25 5\n", "v 5 25 5\n", "v 5 5 35\n", "v 15 5 35\n",
+                        "v 15 25 35\n", "v 5 25 35\n"})
+    overlap += v;
+  overlap += "f 9 12 11\nf 9 11 10\nf 13 14 15\nf 13 15 16\nf 9 10 14\nf 9 14 13\nf 10 11 15\nf 10 15 14\nf 11 12 16\n"
+             "f 11 16 15\nf 12 9 13\nf 12 13 16\n";
+  input("overlap.obj", overlap);
+  const Result r = run("overlap.obj -o relations.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("asm-relations: warning: overlap.obj: parts 'block' and 'intruder' interpenetrate by 5 mm"));
+  const auto doc = nlohmann::json::parse(slurp(work("relations.json")));
+  ASSERT_FALSE(doc["findings"].empty());
+  EXPECT_EQ(doc["findings"][0]["kind"], "interference");
+  EXPECT_EQ(doc["matrices"]["contact"][0][1], 0);  // never silently a contact
+}
+
 TEST_F(RelationsCli, ImpossibleOptionsExitTwoWithOneLine) {
   const std::string in = primitive("plane_r0_mm");
   expect_bad_input(in + " --tolerance 0", "--tolerance");
