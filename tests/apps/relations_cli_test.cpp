@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "tests/apps/cli_harness.hpp"
@@ -109,6 +110,20 @@ TEST_F(RelationsCli, CompareAcrossADirectoryOfAssemblies) {
   EXPECT_THAT(summary, HasSubstr("\nall," + std::to_string(cases) + ","));
 }
 
+/// kBoxObj's box moved by (dx, dy, dz) as a second OBJ object named `name` (vertices 9-16).
+std::string second_box(const std::string& name, double dx, double dy, double dz) {
+  std::ostringstream obj;
+  obj << "o " << name << "\n";
+  for (int corner = 0; corner < 8; ++corner) {
+    const int xy = corner % 4;  // kBoxObj's order: (0,0) (10,0) (10,20) (0,20), bottom then top
+    obj << "v " << dx + ((xy == 1 || xy == 2) ? 10 : 0) << ' ' << dy + (xy >= 2 ? 20 : 0) << ' '
+        << dz + (corner >= 4 ? 30 : 0) << "\n";
+  }
+  obj << "f 9 12 11\nf 9 11 10\nf 13 14 15\nf 13 15 16\nf 9 10 14\nf 9 14 13\nf 10 11 15\nf 10 15 14\n"
+         "f 11 12 16\nf 11 16 15\nf 12 9 13\nf 12 13 16\n";
+  return obj.str();
+}
+
 TEST_F(RelationsCli, SinglePartAndSeparatePartsAreWellFormedResults) {
   input("block.obj", kBoxObj);
   const Result single = run("block.obj -o -");
@@ -118,14 +133,7 @@ TEST_F(RelationsCli, SinglePartAndSeparatePartsAreWellFormedResults) {
   EXPECT_EQ(doc["findings"][0]["kind"], "single_part");
 
   // The same box twice, 20 mm apart: two parts, nothing touching.
-  std::string two = kBoxObj;
-  two += "o other\n";
-  for (const char* v : {"v 30 0 0\n", "v 40 0 0\n", "v 40 20 0\n", "v 30 20 0\n", "v 30 0 30\n", "v 40 0 30\n",
-                        "v 40 20 30\n", "v 30 20 30\n"})
-    two += v;
-  two += "f 9 12 11\nf 9 11 10\nf 13 14 15\nf 13 15 16\nf 9 10 14\nf 9 14 13\nf 10 11 15\nf 10 15 14\nf 11 12 16\n"
-         "f 11 16 15\nf 12 9 13\nf 12 13 16\n";
-  input("apart.obj", two);
+  input("apart.obj", std::string(kBoxObj) + second_box("other", 30, 0, 0));
   const Result apart = run("apart.obj");
   ASSERT_EQ(apart.exit_code, 0) << apart.err;
   EXPECT_THAT(apart.out, HasSubstr("2 parts, 0 contacting pairs"));
@@ -135,14 +143,7 @@ TEST_F(RelationsCli, SinglePartAndSeparatePartsAreWellFormedResults) {
 
 TEST_F(RelationsCli, InterpenetratingPartsAreAWarningNamingBothPartsAndTheDepth) {
   // The box and a copy moved by (5, 5, 5): they overlap by 5 mm along every axis (SPEC 3).
-  std::string overlap = kBoxObj;
-  overlap += "o intruder\n";
-  for (const char* v : {"v 5 5 5\n", "v 15 5 5\n", "v 15 25 5\n", "v 5 25 5\n", "v 5 5 35\n", "v 15 5 35\n",
-                        "v 15 25 35\n", "v 5 25 35\n"})
-    overlap += v;
-  overlap += "f 9 12 11\nf 9 11 10\nf 13 14 15\nf 13 15 16\nf 9 10 14\nf 9 14 13\nf 10 11 15\nf 10 15 14\nf 11 12 16\n"
-             "f 11 16 15\nf 12 9 13\nf 12 13 16\n";
-  input("overlap.obj", overlap);
+  input("overlap.obj", std::string(kBoxObj) + second_box("intruder", 5, 5, 5));
   const Result r = run("overlap.obj -o relations.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("asm-relations: warning: overlap.obj: parts 'block' and 'intruder' interpenetrate by 5 mm"));
