@@ -5,6 +5,9 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh ${CMAKE_CURRENT_BIN
 # Ray throughput: RayScene (Embree) vs CGAL AABB_tree on the same rays (docs/performance.md: rays).
 add_executable(bench_rays bench_rays.cpp)
 target_link_libraries(bench_rays PRIVATE asmplan_geometry benchmark::benchmark CGAL::CGAL TBB::tbb asmplan_warnings)
+# The chainsaw cases replay the removal sweep's rays on the generated dataset.
+target_compile_definitions(bench_rays PRIVATE ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(bench_rays asmplan_generated_datasets)
 
 # NSGA-III on DTLZ1-4 against Deb & Jain 2014 Table III (docs/performance.md: moea).
 add_executable(bench_dtlz bench_dtlz.cpp)

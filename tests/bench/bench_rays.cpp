@@ -9,6 +9,13 @@
 // Embree answers through RayScene (batched = ray streams, single = one call per ray); CGAL
 // (Epick) through AABB_tree<AABB_triangle_primitive> over a triangle soup: do_intersect with a
 // Segment_3 or Ray_3 for any-hit, first_intersection(Ray_3) for the closest hit.
+//
+// chainsaw: the real removal-sweep rays of the generated 14-part chainsaw
+// (${ASMPLAN_BINARY_DIR}/datasets/chainsaw/assembly.json). For every ordered pair (reference i,
+// moving k != i) and each of 64 directions (the 6 axes + 58 Fibonacci-sphere directions) whose
+// swept box of k reaches i's box (the removal code's test, without tolerance), one ray per vertex of
+// k along d, t in [1e-3, L] mm with L the travel that clears i's box. Per reference part one
+// RayScene and one AABB_tree (built once, untimed) answer exactly that part's rays.
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -18,12 +25,20 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/parallel_reduce.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <memory>
 #include <numbers>
+#include <string>
 #include <random>
 #include <variant>
 #include <vector>
 
+#include "geometry/assembly.hpp"
+#include "geometry/load.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/ray_scene.hpp"
 
@@ -281,6 +296,226 @@ void cgal_build(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(soup.size());
 }
 
+// ---- Real sweep rays of the generated chainsaw ------------------------------------------------
+
+// The removal code's separating-axis test (relations/removal.cpp): does `moving` swept by
+// [0, length] * direction miss `fixed`?
+bool sweep_misses_box(const Eigen::AlignedBox3d& fixed, const Eigen::AlignedBox3d& moving, const Vector3d& direction,
+                      double length) {
+  const std::array<Vector3d, 6> axes = {Vector3d::UnitX(),
+                                        Vector3d::UnitY(),
+                                        Vector3d::UnitZ(),
+                                        Vector3d::UnitX().cross(direction),
+                                        Vector3d::UnitY().cross(direction),
+                                        Vector3d::UnitZ().cross(direction)};
+  for (const Vector3d& u : axes) {
+    if (u.squaredNorm() < 1e-24) continue;
+    const Vector3d abs_u = u.cwiseAbs();
+    const double fixed_mid = fixed.center().dot(u), fixed_half = (fixed.sizes() / 2).dot(abs_u);
+    const double moving_mid = moving.center().dot(u), moving_half = (moving.sizes() / 2).dot(abs_u);
+    const double shift = length * direction.dot(u);
+    const double moving_lo = moving_mid - moving_half + std::min(0.0, shift);
+    const double moving_hi = moving_mid + moving_half + std::max(0.0, shift);
+    if (moving_lo > fixed_mid + fixed_half || moving_hi < fixed_mid - fixed_half) return true;
+  }
+  return false;
+}
+
+// The rays against one reference part, its scene and tree, and both libraries' hit counts
+// (computed once untimed; each benchmark checks its own count against the other library's).
+struct ReferenceRays {
+  std::vector<Ray> rays;
+  std::vector<K::Segment_3> segments;
+  Triangles soup;
+  std::unique_ptr<RayScene> scene;
+  std::unique_ptr<Tree> tree;
+};
+
+struct Chainsaw {
+  std::vector<ReferenceRays> references;
+  std::size_t rays = 0, pairs = 0, embree_hits = 0, cgal_hits = 0;
+  // Rays the two answer differently: grazing ones (CGAL's answer flips when the segment moves by
+  // kGraze) and the rest, which must stay a handful.
+  std::size_t differ_grazing = 0, differ_other = 0;
+  static constexpr double kGraze = 1e-3;  // mm: t_near, the removal code's contact scale
+
+  Chainsaw() {
+    const asmplan::geometry::Assembly assembly =
+        asmplan::geometry::load_assembly(std::string(ASMPLAN_BINARY_DIR) + "/datasets/chainsaw/assembly.json");
+    std::vector<Vector3d> directions = {Vector3d::UnitX(),  Vector3d::UnitY(),  Vector3d::UnitZ(),
+                                        -Vector3d::UnitX(), -Vector3d::UnitY(), -Vector3d::UnitZ()};
+    for (const Vector3d& d : fibonacci_directions(58)) directions.push_back(d);
+    const auto& parts = assembly.parts;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      ReferenceRays ref;
+      const Eigen::AlignedBox3d ref_box = asmplan::geometry::bounding_box(parts[i].mesh);
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        if (k == i) continue;
+        const Eigen::AlignedBox3d moving_box = asmplan::geometry::bounding_box(parts[k].mesh);
+        bool reached = false;
+        for (const Vector3d& d : directions) {
+          // Travel until k's box lies wholly beyond i's box along d.
+          double length = -std::numeric_limits<double>::infinity();
+          double moving_min = std::numeric_limits<double>::infinity();
+          for (int c = 0; c < 8; ++c) {
+            const auto corner = static_cast<Eigen::AlignedBox3d::CornerType>(c);
+            length = std::max(length, d.dot(ref_box.corner(corner)));
+            moving_min = std::min(moving_min, d.dot(moving_box.corner(corner)));
+          }
+          length -= moving_min;
+          if (length <= 1e-3 || sweep_misses_box(ref_box, moving_box, d, length)) continue;
+          reached = true;
+          for (const Vector3d& v : parts[k].mesh.vertices) ref.rays.push_back({v, d, 1e-3, length});
+        }
+        pairs += reached ? 1 : 0;
+      }
+      if (ref.rays.empty()) continue;
+      for (const Ray& r : ref.rays) {
+        const Vector3d s = r.origin + r.t_near * r.direction, e = r.origin + r.t_far * r.direction;
+        ref.segments.emplace_back(K::Point_3(s.x(), s.y(), s.z()), K::Point_3(e.x(), e.y(), e.z()));
+      }
+      const asmplan::geometry::Mesh& mesh = parts[i].mesh;
+      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const auto p = [&](int c) {
+          const Vector3d v = mesh.corner(t, c);
+          return K::Point_3(v.x(), v.y(), v.z());
+        };
+        ref.soup.emplace_back(p(0), p(1), p(2));
+      }
+      ref.scene = std::make_unique<RayScene>(mesh);
+      ref.tree = std::make_unique<Tree>(ref.soup.begin(), ref.soup.end());
+      ref.tree->build();
+      rays += ref.rays.size();
+      references.push_back(std::move(ref));
+    }
+    embree_hits = count_embree();
+    cgal_hits = count_cgal();
+    classify_differences();
+  }
+
+  // Is CGAL's answer for `r` unstable under moving the segment by kGraze (four sideways offsets,
+  // both ends in and out)?  Such a ray grazes a face, an edge or ends on a surface: float and
+  // exact predicates may decide it either way (geometry/ray_scene.hpp).
+  static bool grazing(const Tree& tree, const Ray& r, bool answer) {
+    const Vector3d d = r.direction.normalized();
+    const Vector3d u = d.unitOrthogonal(), w = d.cross(u);
+    const double len = r.direction.norm();
+    const auto hits = [&](const Vector3d& shift, double t0, double t1) {
+      const Vector3d s = r.origin + shift + t0 * r.direction, e = r.origin + shift + t1 * r.direction;
+      return tree.do_intersect(K::Segment_3(K::Point_3(s.x(), s.y(), s.z()), K::Point_3(e.x(), e.y(), e.z())));
+    };
+    const double g = kGraze / len;
+    for (const Vector3d& shift : std::array<Vector3d, 4>{u, -u, w, -w})
+      if (hits(kGraze * shift, r.t_near, r.t_far) != answer) return true;
+    return hits(Vector3d::Zero(), r.t_near + g, r.t_far - g) != answer ||
+           hits(Vector3d::Zero(), std::max(0.0, r.t_near - g), r.t_far + g) != answer;
+  }
+
+  void classify_differences() {
+    std::vector<std::uint8_t> out;
+    for (const ReferenceRays& ref : references) {
+      out.resize(ref.rays.size());
+      ref.scene->any_hits(ref.rays, out);
+      for (std::size_t j = 0; j < ref.rays.size(); ++j) {
+        const bool cgal = ref.tree->do_intersect(ref.segments[j]);
+        if (cgal == (out[j] != 0)) continue;
+        (grazing(*ref.tree, ref.rays[j], cgal) ? differ_grazing : differ_other) += 1;
+      }
+    }
+  }
+
+  [[nodiscard]] std::size_t count_embree() const {
+    std::size_t hits = 0;
+    std::vector<std::uint8_t> out;
+    for (const ReferenceRays& ref : references) {
+      out.resize(ref.rays.size());
+      ref.scene->any_hits(ref.rays, out);
+      hits += static_cast<std::size_t>(std::count(out.begin(), out.end(), 1));
+    }
+    return hits;
+  }
+
+  [[nodiscard]] std::size_t count_cgal() const {
+    std::size_t hits = 0;
+    for (const ReferenceRays& ref : references)
+      for (const K::Segment_3& q : ref.segments) hits += ref.tree->do_intersect(q) ? 1 : 0;
+    return hits;
+  }
+};
+
+Chainsaw& chainsaw() {
+  static Chainsaw c;
+  return c;
+}
+
+// Grazing rays may be decided differently in float (Embree) and double (CGAL); more than this
+// many other differences means the two are not answering the same queries.
+constexpr std::size_t kHitTolerance = 16;
+
+bool chainsaw_check(benchmark::State& state, std::size_t measured_hits) {
+  const Chainsaw& c = chainsaw();
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(c.rays), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["rays"] = static_cast<double>(c.rays);
+  state.counters["pairs"] = static_cast<double>(c.pairs);
+  state.counters["hits_embree"] = static_cast<double>(c.embree_hits);
+  state.counters["hits_cgal"] = static_cast<double>(c.cgal_hits);
+  state.counters["hits"] = static_cast<double>(measured_hits);
+  state.counters["differ_grazing"] = static_cast<double>(c.differ_grazing);
+  state.counters["differ_other"] = static_cast<double>(c.differ_other);
+  const auto diff = [](std::size_t a, std::size_t b) { return a > b ? a - b : b - a; };
+  // The counts may differ by the grazing rays (either way) plus a handful.
+  const std::size_t allowed = c.differ_grazing + kHitTolerance;
+  if (c.differ_other > kHitTolerance || diff(c.embree_hits, c.cgal_hits) > allowed ||
+      std::min(diff(measured_hits, c.embree_hits), diff(measured_hits, c.cgal_hits)) != 0) {
+    state.SkipWithError(("hit counts differ: Embree " + std::to_string(c.embree_hits) + ", CGAL " +
+                         std::to_string(c.cgal_hits) + ", this run " + std::to_string(measured_hits) +
+                         ", differing non-grazing rays " + std::to_string(c.differ_other))
+                            .c_str());
+    return false;
+  }
+  return true;
+}
+
+void embree_any_hits_batched_chainsaw(benchmark::State& state) {
+  const Chainsaw& c = chainsaw();
+  std::vector<std::vector<std::uint8_t>> out;
+  for (const ReferenceRays& ref : c.references) out.emplace_back(ref.rays.size());
+  for (auto _ : state) {
+    for (std::size_t r = 0; r < c.references.size(); ++r) {
+      c.references[r].scene->any_hits(c.references[r].rays, out[r]);
+      benchmark::DoNotOptimize(out[r].data());
+    }
+  }
+  std::size_t hits = 0;
+  for (const auto& o : out) hits += static_cast<std::size_t>(std::count(o.begin(), o.end(), 1));
+  chainsaw_check(state, hits);
+}
+
+void embree_any_hit_single_chainsaw(benchmark::State& state) {
+  const Chainsaw& c = chainsaw();
+  std::size_t hits = 0;
+  for (auto _ : state) {
+    hits = 0;
+    for (const ReferenceRays& ref : c.references)
+      for (const Ray& r : ref.rays) hits += ref.scene->any_hit(r) ? 1 : 0;
+    benchmark::DoNotOptimize(hits);
+  }
+  chainsaw_check(state, hits);
+}
+
+void cgal_do_intersect_chainsaw(benchmark::State& state) {
+  const Chainsaw& c = chainsaw();
+  std::size_t hits = 0;
+  for (auto _ : state) {
+    hits = 0;
+    for (const ReferenceRays& ref : c.references)
+      for (const K::Segment_3& q : ref.segments) hits += ref.tree->do_intersect(q) ? 1 : 0;
+    benchmark::DoNotOptimize(hits);
+  }
+  chainsaw_check(state, hits);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(embree_any_hits_batched, sweep, Set::sweep)->Unit(benchmark::kMillisecond);
@@ -301,5 +536,8 @@ BENCHMARK_CAPTURE(cgal_do_intersect_parallel, sweep, Set::sweep)
     ->UseRealTime();
 BENCHMARK(embree_build)->Unit(benchmark::kMillisecond);
 BENCHMARK(cgal_build)->Unit(benchmark::kMillisecond);
+BENCHMARK(embree_any_hits_batched_chainsaw)->Unit(benchmark::kMillisecond);
+BENCHMARK(embree_any_hit_single_chainsaw)->Unit(benchmark::kMillisecond);
+BENCHMARK(cgal_do_intersect_chainsaw)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
