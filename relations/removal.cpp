@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "geometry/box_sweep.hpp"
 #include "geometry/ray_scene.hpp"
 #include "relations/contacts.hpp"
 
@@ -27,6 +28,7 @@ using geometry::Mesh;
 using geometry::Ray;
 using geometry::RayHit;
 using geometry::RayScene;
+using geometry::sweep_misses_box;
 
 // Directions closer than this are one (SPEC 3.3 "deduplicated within a small angle"): small enough
 // that merging never moves a tight-fit direction noticeably (25 mm of travel drift 0.0025 mm).
@@ -256,26 +258,6 @@ std::optional<std::pair<double, double>> clip_to_box(const Vector3d& origin, con
     if (lo > hi) return std::nullopt;
   }
   return std::make_pair(lo, hi);
-}
-
-/// Separating-axis test between `fixed` and `moving` swept by [0, length] * direction (both
-/// convex: a box and a zonotope, so the face normals e_j and e_j x d are all the axes needed).
-bool sweep_misses_box(const Eigen::AlignedBox3d& fixed, const Eigen::AlignedBox3d& moving, const Vector3d& direction,
-                      double length) {
-  std::array<Vector3d, 6> axes = {Vector3d::UnitX(), Vector3d::UnitY(), Vector3d::UnitZ(),
-                                  Vector3d::UnitX().cross(direction), Vector3d::UnitY().cross(direction),
-                                  Vector3d::UnitZ().cross(direction)};
-  for (const Vector3d& u : axes) {
-    if (u.squaredNorm() < 1e-24) continue;
-    const Vector3d abs_u = u.cwiseAbs();
-    const double fixed_mid = fixed.center().dot(u), fixed_half = (fixed.sizes() / 2).dot(abs_u);
-    const double moving_mid = moving.center().dot(u), moving_half = (moving.sizes() / 2).dot(abs_u);
-    const double shift = length * direction.dot(u);
-    const double moving_lo = moving_mid - moving_half + std::min(0.0, shift);
-    const double moving_hi = moving_mid + moving_half + std::max(0.0, shift);
-    if (moving_lo > fixed_mid + fixed_half || moving_hi < fixed_mid - fixed_half) return true;
-  }
-  return false;
 }
 
 /// Rays from one part's samples against the other part's scene, cast chunk by chunk; reports

@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "geometry/assembly.hpp"
+#include "geometry/box_sweep.hpp"
 #include "geometry/load.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/ray_scene.hpp"
@@ -48,6 +49,7 @@ using asmplan::geometry::Mesh;
 using asmplan::geometry::Ray;
 using asmplan::geometry::RayHit;
 using asmplan::geometry::RayScene;
+using asmplan::geometry::sweep_misses_box;
 using Eigen::Vector3d;
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -297,29 +299,6 @@ void cgal_build(benchmark::State& state) {
 }
 
 // ---- Real sweep rays of the generated chainsaw ------------------------------------------------
-
-// The removal code's separating-axis test (relations/removal.cpp): does `moving` swept by
-// [0, length] * direction miss `fixed`?
-bool sweep_misses_box(const Eigen::AlignedBox3d& fixed, const Eigen::AlignedBox3d& moving, const Vector3d& direction,
-                      double length) {
-  const std::array<Vector3d, 6> axes = {Vector3d::UnitX(),
-                                        Vector3d::UnitY(),
-                                        Vector3d::UnitZ(),
-                                        Vector3d::UnitX().cross(direction),
-                                        Vector3d::UnitY().cross(direction),
-                                        Vector3d::UnitZ().cross(direction)};
-  for (const Vector3d& u : axes) {
-    if (u.squaredNorm() < 1e-24) continue;
-    const Vector3d abs_u = u.cwiseAbs();
-    const double fixed_mid = fixed.center().dot(u), fixed_half = (fixed.sizes() / 2).dot(abs_u);
-    const double moving_mid = moving.center().dot(u), moving_half = (moving.sizes() / 2).dot(abs_u);
-    const double shift = length * direction.dot(u);
-    const double moving_lo = moving_mid - moving_half + std::min(0.0, shift);
-    const double moving_hi = moving_mid + moving_half + std::max(0.0, shift);
-    if (moving_lo > fixed_mid + fixed_half || moving_hi < fixed_mid - fixed_half) return true;
-  }
-  return false;
-}
 
 // The rays against one reference part, its scene and tree, and both libraries' hit counts
 // (computed once untimed; each benchmark checks its own count against the other library's).

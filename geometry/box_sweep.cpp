@@ -1,0 +1,27 @@
+#include "geometry/box_sweep.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace asmplan::geometry {
+
+bool sweep_misses_box(const Eigen::AlignedBox3d& fixed, const Eigen::AlignedBox3d& moving,
+                      const Eigen::Vector3d& direction, double length) {
+  using Eigen::Vector3d;
+  const std::array<Vector3d, 6> axes = {Vector3d::UnitX(), Vector3d::UnitY(), Vector3d::UnitZ(),
+                                        Vector3d::UnitX().cross(direction), Vector3d::UnitY().cross(direction),
+                                        Vector3d::UnitZ().cross(direction)};
+  for (const Vector3d& u : axes) {
+    if (u.squaredNorm() < 1e-24) continue;
+    const Vector3d abs_u = u.cwiseAbs();
+    const double fixed_mid = fixed.center().dot(u), fixed_half = (fixed.sizes() / 2).dot(abs_u);
+    const double moving_mid = moving.center().dot(u), moving_half = (moving.sizes() / 2).dot(abs_u);
+    const double shift = length * direction.dot(u);
+    const double moving_lo = moving_mid - moving_half + std::min(0.0, shift);
+    const double moving_hi = moving_mid + moving_half + std::max(0.0, shift);
+    if (moving_lo > fixed_mid + fixed_half || moving_hi < fixed_mid - fixed_half) return true;
+  }
+  return false;
+}
+
+}  // namespace asmplan::geometry

@@ -1,0 +1,34 @@
+#include "geometry/box_sweep.hpp"
+
+#include <gtest/gtest.h>
+
+namespace asmplan::geometry {
+namespace {
+
+const Eigen::AlignedBox3d kFixed(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1));
+const Eigen::AlignedBox3d kMoving(Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(4, 1, 1));  // 2 to the right
+
+TEST(BoxSweep, TowardsTheBoxTouchesOnlyWhenLongEnough) {
+  EXPECT_TRUE(sweep_misses_box(kFixed, kMoving, -Eigen::Vector3d::UnitX(), 1.9));
+  EXPECT_FALSE(sweep_misses_box(kFixed, kMoving, -Eigen::Vector3d::UnitX(), 2.1));
+}
+
+TEST(BoxSweep, AwayOrAlongsideNeverTouches) {
+  EXPECT_TRUE(sweep_misses_box(kFixed, kMoving, Eigen::Vector3d::UnitX(), 100.0));
+  EXPECT_TRUE(sweep_misses_box(kFixed, kMoving, Eigen::Vector3d::UnitZ(), 100.0));
+}
+
+TEST(BoxSweep, DiagonalPassSeparatedOnlyByACrossAxis) {
+  // Moving box at (3..4, 3.5..4.5) swept along (-1, -0.5): passes above the fixed box; no face axis
+  // separates the swept volume, the cross axis z x d does.
+  const Eigen::AlignedBox3d moving(Eigen::Vector3d(3, 3.5, 0), Eigen::Vector3d(4, 4.5, 1));
+  EXPECT_TRUE(sweep_misses_box(kFixed, moving, Eigen::Vector3d(-1, -0.5, 0).normalized(), 10.0));
+  EXPECT_FALSE(sweep_misses_box(kFixed, moving, Eigen::Vector3d(-1, -1, 0).normalized(), 10.0));
+}
+
+TEST(BoxSweep, OverlappingBoxesAlwaysTouch) {
+  EXPECT_FALSE(sweep_misses_box(kFixed, kFixed, Eigen::Vector3d::UnitX(), 0.0));
+}
+
+}  // namespace
+}  // namespace asmplan::geometry
