@@ -46,6 +46,6 @@ target_link_libraries(asm-report PRIVATE asmplan_cli asmplan_report asmplan_warn
 # asm-plan (issue 10): relations, Algorithm 2 and the optimised order in one run.
 if(TARGET asmplan_motion)
   add_executable(asm-plan asm_plan.cpp)
-  target_link_libraries(asm-plan PRIVATE asmplan_cli asmplan_motion asmplan_sequencing asmplan_relations
+  target_link_libraries(asm-plan PRIVATE asmplan_cli asmplan_report asmplan_motion asmplan_sequencing asmplan_relations
     asmplan_relations_model asmplan_geometry nlohmann_json::nlohmann_json asmplan_warnings TBB::tbb)
 endif()

@@ -1,6 +1,7 @@
 // asm-plan: CAD to plan in one run (issue 10): relations (SPEC 3), the motion section by
 // Algorithm 2 (SPEC 5.8, motion/algorithm2) and the optimised order with f_d, f_e, f_u under
-// eq. 1-3 (SPEC 4), written as DIR/relations.json, DIR/plan.json and DIR/pareto.csv.
+// eq. 1-3 (SPEC 4), written as DIR/relations.json, DIR/plan.json and DIR/pareto.csv, and the
+// report page of those (issue 11) as DIR/report.html.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -11,6 +12,8 @@
 #include <tbb/global_control.h>
 
 #include "apps/cli.hpp"
+#include "apps/report/inputs.hpp"
+#include "apps/report/page.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
 #include "motion/algorithm2.hpp"
@@ -44,7 +47,7 @@ int run_plan(PlanRun& o) {
   cli::OutputSet outputs({o.input});
   if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
   outputs.claim_directory(dir, "-o");
-  for (const char* name : {"relations.json", "plan.json", "pareto.csv"}) outputs.claim(dir / name, "-o");
+  for (const char* name : {"relations.json", "plan.json", "pareto.csv", "report.html"}) outputs.claim(dir / name, "-o");
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
 
@@ -69,9 +72,14 @@ int run_plan(PlanRun& o) {
   const relations::PartGraph graph = relations::build_part_graph(relations);
   const sequencing::TrialsResult result = sequencing::run_trials(problem, graph, o.trials);
   const std::string source = std::filesystem::path(o.input).filename().string();
-  outputs.set(dir / "relations.json", relations::to_json(relations).dump(1) + "\n");
-  outputs.set(dir / "plan.json", sequencing::plan_json(problem, graph, o.trials, result, source).dump(2) + "\n");
-  outputs.set(dir / "pareto.csv", sequencing::pareto_csv(problem, result));
+  const report::PendingFiles written{
+      {"relations.json", relations::to_json(relations).dump(1) + "\n"},
+      {"plan.json", sequencing::plan_json(problem, graph, o.trials, result, source).dump(2) + "\n"},
+      {"pareto.csv", sequencing::pareto_csv(problem, result)}};
+  // The page asm-report DIR --input INPUT makes from the written folder (one page builder).
+  const std::string page = report::report_html(report::read_report_inputs(dir, written, assembly));
+  for (const auto& [name, content] : written) outputs.set(dir / name, content);
+  outputs.set(dir / "report.html", page);
   outputs.commit();
   std::printf("%s: %zu parts, %zu motion plans in %.1f s, %.1f %% of %zu trials available\n", source.c_str(),
               assembly.parts.size(), motion.plans.size(), motion.seconds, 100.0 * result.available_rate(), o.trials.trials);
@@ -89,7 +97,7 @@ int main(int argc, char** argv) {
     o.trials.trials = 100;
     o.trials.generations = 200;
     app.add_option("input", o.input, "the product: mesh file, directory, manifest or STEP file")->required();
-    app.add_option("-o,--output", o.output, "folder for relations.json, plan.json, pareto.csv")->capture_default_str();
+    app.add_option("-o,--output", o.output, "folder for relations.json, plan.json, pareto.csv, report.html")->capture_default_str();
     app.add_option("--cell", o.cell, "asmplan.cell manifest (default: a cell built around the product)");
     app.add_option("--unit", o.unit, "the input's unit when its files do not say: m, cm, mm, in");
     app.add_option("--planner", o.motion.planner, "motion planner (asm-motion data)")->capture_default_str();

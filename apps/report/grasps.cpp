@@ -13,8 +13,6 @@ using geometry::Rgb;
 
 constexpr Rgb kFeasible{20, 160, 40}, kInfeasible{210, 30, 30}, kNeighbour{200, 200, 200};
 constexpr Rgb kBackground{255, 255, 255};
-/// The report's view direction (pictures.cpp), so grasp pictures match the others.
-const Eigen::Vector3d kView(1.0, -1.6, 1.1);
 
 const json& field(const json& object, const char* key, const std::string& where) {
   if (!object.is_object() || !object.contains(key)) throw InputError(where + "." + key + ": missing");
@@ -77,7 +75,7 @@ Picture grasp_picture(const std::vector<const geometry::Mesh*>& meshes, int focu
                       const geometry::Mesh& focus_mesh, const PartGrasps& part, std::size_t context,
                       const std::string& context_name, int width, int height) {
   const geometry::RayScene scene(meshes);
-  const geometry::Camera camera = geometry::fit_camera(grown_box(focus_mesh, 0.1), kView, width, height);
+  const geometry::Camera camera = geometry::fit_camera(grown_box(focus_mesh, 0.1), view_direction(), width, height);
   geometry::Image image = geometry::render(scene, camera, [&](const geometry::RayHit& hit, const Eigen::Vector3d&) {
     return std::optional<Rgb>(hit.geometry == focus ? focus_colour : kNeighbour);
   }, kBackground);

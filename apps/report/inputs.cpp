@@ -22,13 +22,50 @@ std::string read_text(const fs::path& path) {
   return s.str();
 }
 
-json read_json(const fs::path& path) {
-  try {
-    return json::parse(read_text(path));
-  } catch (const json::parse_error& e) {
-    throw InputError(path.string() + ": not JSON: " + e.what());
+/// The output folder as the report sees it: its files, with the pending ones in place of theirs.
+class Folder {
+ public:
+  Folder(fs::path dir, const PendingFiles& pending) : dir_(std::move(dir)), pending_(pending) {}
+  [[nodiscard]] fs::path path(const std::string& name) const { return dir_ / name; }
+  [[nodiscard]] bool has(const std::string& name) const {
+    std::error_code ec;
+    return pending_.count(name) > 0 || fs::exists(path(name), ec);
   }
-}
+  [[nodiscard]] std::string text(const std::string& name) const {
+    const auto it = pending_.find(name);
+    return it != pending_.end() ? it->second : read_text(path(name));
+  }
+  [[nodiscard]] json document(const std::string& name) const {
+    try {
+      return json::parse(text(name));
+    } catch (const json::parse_error& e) {
+      throw InputError(path(name).string() + ": not JSON: " + e.what());
+    }
+  }
+  /// A pending relations.json is the writer's own output; one on disk gets the reader's file checks.
+  [[nodiscard]] relations::RelationSet relations(const std::string& name) const {
+    return pending_.count(name) > 0 ? relations::relations_from_json(document(name), path(name).string())
+                                    : relations::read_relations(path(name));
+  }
+  /// Names of the folder's and the pending *.json files, sorted.
+  [[nodiscard]] std::vector<std::string> json_names() const {
+    std::vector<std::string> names;
+    for (const auto& [name, content] : pending_)
+      if (fs::path(name).extension() == ".json") names.push_back(name);
+    std::error_code ec;
+    if (fs::is_directory(dir_, ec))
+      for (const auto& entry : fs::directory_iterator(dir_)) {
+        const std::string name = entry.path().filename().string();
+        if (entry.is_regular_file() && entry.path().extension() == ".json" && pending_.count(name) == 0) names.push_back(name);
+      }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+ private:
+  fs::path dir_;
+  const PendingFiles& pending_;
+};
 
 /// Throws unless `document` is an object whose `format` is `format`.
 void require_format(const json& document, const std::string& format, const fs::path& path) {
@@ -95,24 +132,49 @@ void check_grasp_parts(const GraspSet& grasps, const relations::RelationSet& rel
                        "\" is no part of relations.json");
 }
 
-std::vector<JsonFile> read_policies(const fs::path& dir) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
+std::vector<JsonFile> read_policies(const Folder& folder) {
   std::vector<JsonFile> policies;
-  for (const auto& file : files) {
+  for (const auto& name : folder.json_names()) {
     // Only policy files are read in full; others (relations, plan) are skipped by their format.
     json document;
     try {
-      document = json::parse(read_text(file));
+      document = json::parse(folder.text(name));
     } catch (const json::parse_error&) {
       continue;
     }
     if (document.is_object() && document.value("format", "") == "asmplan.policy")
-      policies.push_back({file.filename().string(), std::move(document)});
+      policies.push_back({name, std::move(document)});
   }
   return policies;
+}
+
+/// Everything but the assembly, from `folder`.
+ReportInputs read_folder(const fs::path& dir, const Folder& folder) {
+  ReportInputs inputs;
+  inputs.dir = dir;
+  if (folder.has("relations.json")) inputs.relations = folder.relations("relations.json");
+  if (folder.has("plan.json")) {
+    inputs.plan = folder.document("plan.json");
+    require_format(*inputs.plan, "asmplan.plan", folder.path("plan.json"));
+    if (inputs.relations) check_plan_parts(*inputs.plan, *inputs.relations, folder.path("plan.json"));
+  }
+  if (folder.has("pareto.csv"))
+    inputs.pareto = parse_pareto_csv(folder.text("pareto.csv"), folder.path("pareto.csv").string());
+  if (folder.has("grasps.json")) {
+    JsonFile grasps{"grasps.json", folder.document("grasps.json")};
+    require_format(grasps.document, "asmplan.grasps", folder.path("grasps.json"));
+    inputs.grasp_set = parse_grasps(grasps.document, folder.path("grasps.json").string());
+    if (inputs.relations) check_grasp_parts(*inputs.grasp_set, *inputs.relations, folder.path("grasps.json"));
+    inputs.grasps = std::move(grasps);
+  }
+  inputs.policies = read_policies(folder);
+  for (const auto& policy : inputs.policies) {
+    const std::string source = folder.path(policy.name).string();
+    inputs.tool_paths.push_back(parse_policy(policy.document, policy.name, source));
+    if (inputs.relations && part_index(*inputs.relations, inputs.tool_paths.back().part) < 0)
+      throw InputError(source + ": part: \"" + inputs.tool_paths.back().part + "\" is no part of relations.json");
+  }
+  return inputs;
 }
 }  // namespace
 
@@ -153,29 +215,19 @@ ParetoFront parse_pareto_csv(const std::string& text, const std::string& source)
 ReportInputs read_report_inputs(const fs::path& dir, const std::optional<fs::path>& assembly) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": not a folder");
-  ReportInputs inputs;
-  inputs.dir = dir;
-  if (fs::exists(dir / "relations.json")) inputs.relations = relations::read_relations(dir / "relations.json");
-  if (fs::exists(dir / "plan.json")) {
-    inputs.plan = read_json(dir / "plan.json");
-    require_format(*inputs.plan, "asmplan.plan", dir / "plan.json");
-    if (inputs.relations) check_plan_parts(*inputs.plan, *inputs.relations, dir / "plan.json");
-  }
-  if (fs::exists(dir / "pareto.csv"))
-    inputs.pareto = parse_pareto_csv(read_text(dir / "pareto.csv"), (dir / "pareto.csv").string());
-  if (fs::exists(dir / "grasps.json")) {
-    JsonFile grasps{"grasps.json", read_json(dir / "grasps.json")};
-    require_format(grasps.document, "asmplan.grasps", dir / "grasps.json");
-    inputs.grasp_set = parse_grasps(grasps.document, (dir / "grasps.json").string());
-    if (inputs.relations) check_grasp_parts(*inputs.grasp_set, *inputs.relations, dir / "grasps.json");
-    inputs.grasps = std::move(grasps);
-  }
-  inputs.policies = read_policies(dir);
-  for (const auto& policy : inputs.policies) inputs.tool_paths.push_back(parse_policy(policy.document, (dir / policy.name).string()));
+  const PendingFiles none;
+  ReportInputs inputs = read_folder(dir, Folder(dir, none));
   if (assembly) {
     inputs.assembly = geometry::load_assembly(*assembly);
     if (inputs.relations) check_assembly_parts(*inputs.assembly, *inputs.relations, *assembly);
   }
+  return inputs;
+}
+
+ReportInputs read_report_inputs(const fs::path& dir, const PendingFiles& pending, geometry::Assembly assembly) {
+  ReportInputs inputs = read_folder(dir, Folder(dir, pending));
+  if (inputs.relations) check_assembly_parts(assembly, *inputs.relations, assembly.source);
+  inputs.assembly = std::move(assembly);
   return inputs;
 }
 

@@ -5,6 +5,7 @@
 /// optional: the page says which sections are absent. A file that is present but unreadable is bad
 /// input (InputError naming the file and field).
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -47,6 +48,16 @@ struct ReportInputs {
  *  assembly name the parts of relations.json.
  *  @throws InputError: `dir` not a folder, a present file malformed (names file and field). */
 ReportInputs read_report_inputs(const std::filesystem::path& dir, const std::optional<std::filesystem::path>& assembly);
+
+/// Files a run is about to write into the folder, by file name: read in place of the folder's
+/// files of that name (the folder need not exist yet).
+using PendingFiles = std::map<std::string, std::string>;
+
+/** The inputs of a tool that writes its outputs and report.html in one output set (asm-plan): the
+ *  folder as it will be once `pending` is written, and the assembly the run loaded. The page
+ *  is then the one `asm-report DIR --input <the run's input>` makes from the written folder.
+ *  @throws InputError: a file of the folder malformed (as above). */
+ReportInputs read_report_inputs(const std::filesystem::path& dir, const PendingFiles& pending, geometry::Assembly assembly);
 
 /** Parses pareto.csv text (docs/formats.md: header `order,<objective>...`, CSV quoting).
  *  @throws InputError naming `source` and the line. */

@@ -286,7 +286,8 @@ std::string motion_file_row(const JsonFile& file) {
          cell(file.document.value("version", json())) + "</td><td>" + escape(fields) + "</td></tr>\n";
 }
 
-std::string motion_section(const ReportInputs& in, const std::vector<Picture>& grasp_figures) {
+std::string motion_section(const ReportInputs& in, const std::vector<Picture>& grasp_figures,
+                           const std::vector<Picture>& path_figures) {
   std::string body;
   if (!in.grasps) body += absent("grasps: no grasps.json (asm-motion grasps)");
   else if (grasp_figures.empty()) body += absent("grasp pictures: no assembly meshes (asm-report --input ASSEMBLY)");
@@ -298,7 +299,15 @@ std::string motion_section(const ReportInputs& in, const std::vector<Picture>& g
     body += "</div>\n";
   }
   if (in.policies.empty()) body += absent("tool paths: no asmplan.policy files (asm-motion)");
-  else {
+  else if (!path_figures.empty()) {
+    body += "<p class=\"legend\"><span><i style=\"background:#000\"></i>explored (the part's centroid under every "
+            "belief's mean pose, edge to its parent)</span><span><i style=\"background:#d62728\"></i>chosen (the main "
+            "branch's mean path)</span> Over the parts present when it was planned, seen from the pictures' direction; "
+            "paths behind a part drawn faded; the start ringed green.</p>\n<div class=\"steps\">\n";
+    for (const auto& p : path_figures) body += figure(p);
+    body += "</div>\n";
+  } else {
+    body += absent("tool paths over the parts: no assembly meshes (asm-report --input ASSEMBLY); drawn alone");
     body += "<p class=\"legend\"><span><i style=\"background:#000\"></i>explored (every belief's mean, edge to its "
             "parent)</span><span><i style=\"background:#d62728\"></i>chosen (the main branch's mean path)</span> "
             "World frame, mm, seen from the pictures' direction; the start ringed green.</p>\n<div class=\"plots\">\n";
@@ -390,6 +399,10 @@ std::string report_html(const ReportInputs& in, const PictureSizes& sizes) {
       scene ? render_pictures(*in.assembly, *in.relations, in.plan ? &*in.plan : nullptr, sizes) : std::vector<Picture>{};
   const std::vector<Picture> grasp_figures =
       scene && in.grasp_set ? grasp_pictures(*in.assembly, *in.relations, *in.grasp_set) : std::vector<Picture>{};
+  std::vector<Picture> path_figures;
+  if (scene)
+    for (const auto& paths : in.tool_paths)
+      path_figures.push_back(tool_paths_picture(*in.assembly, *in.relations, paths, sizes.step_width, sizes.step_height));
   std::ostringstream page;
   page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<meta name=\"generator\" content=\"asm-report "
@@ -397,7 +410,7 @@ std::string report_html(const ReportInputs& in, const PictureSizes& sizes) {
        << kErrorHookJs << "</script>\n</head>\n<body>\n<h1>" << escape(title(in)) << "</h1>\n"
        << "<p>Written by asm-report " << ASMPLAN_VERSION << " (asmplan.report, version 1) from the files below.</p>\n"
        << status_section(in) << objectives_section(in) << steps_section(in) << pictures_sections(in, pictures)
-       << viewer_section(in) << pareto_section(in) << relations_sections(in) << motion_section(in, grasp_figures) << findings_section(in)
+       << viewer_section(in) << pareto_section(in) << relations_sections(in) << motion_section(in, grasp_figures, path_figures) << findings_section(in)
        << "<script type=\"application/json\" id=\"report-data\">" << report_data(in) << "</script>\n"
        << "<script>" << three_js() << "</script>\n<script>" << gltf_loader_js() << "</script>\n<script>"
        << orbit_controls_js() << "</script>\n<script>" << kViewerJs << "</script>\n</body>\n</html>\n";

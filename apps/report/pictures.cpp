@@ -19,7 +19,7 @@ using relations::Patch;
 constexpr Rgb kGrey{190, 190, 190};
 constexpr Rgb kBackground{255, 255, 255};
 constexpr Rgb kArrow{170, 20, 20};
-/// The fixed views (eye directions from the target): a front-right-top view and its opposite.
+/// The fixed view (eye direction from the target): front-right-top.
 const Eigen::Vector3d kFrontView(1.0, -1.6, 1.1);
 /// Exploded offsets: the part at plan position p moves kExplodeSpread * diagonal * p / N along its
 /// removal direction, so later-inserted parts stand farther out, as in an assembly drawing.
@@ -207,6 +207,8 @@ std::vector<Picture> step_pictures(const std::vector<geometry::Mesh>& meshes, co
   return pictures;
 }
 }  // namespace
+
+Eigen::Vector3d view_direction() { return kFrontView; }
 
 geometry::Rgb category_colour(Category category) {
   switch (category) {

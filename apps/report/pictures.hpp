@@ -26,6 +26,9 @@ struct PictureSizes {
   int step_width = 360, step_height = 270;
 };
 
+/// The direction (from the target towards the eye) every picture and plot of the report is seen from.
+Eigen::Vector3d view_direction();
+
 /// Colour of each SPEC 3.2 contact category in pictures, plots and the legend.
 geometry::Rgb category_colour(relations::Category category);
 /// Colour of each SPEC 2 task label (part colour in pictures, node colour in the part graph).

@@ -131,14 +131,38 @@ TEST_F(ReportCli, MissingInputsAreNamedInTheirSections) {
 
   // A policy file among the outputs: its tool paths are drawn, the absent note goes.
   input("no_plan/policy_P2.json", R"({"format": "asmplan.policy", "part": "P2", "task": "assembly", "planner": "rrtconnect",
-    "solved": true, "beliefs": [{"id": 0, "parent": -1, "mean": {"translation": [0, 0, 0]}},
-    {"id": 1, "parent": 0, "mean": {"translation": [0, 0, 50]}}],
-    "mean_path": [{"translation": [0, 0, 0]}, {"translation": [0, 0, 50]}]})");
+    "solved": true, "beliefs": [{"id": 0, "parent": -1, "mean": {"translation": [0, 0, 0], "quaternion": [1, 0, 0, 0]}},
+    {"id": 1, "parent": 0, "mean": {"translation": [0, 0, 50], "quaternion": [1, 0, 0, 0]}}],
+    "mean_path": [{"translation": [0, 0, 50], "quaternion": [1, 0, 0, 0]},
+                  {"translation": [0, 0, 0], "quaternion": [1, 0, 0, 0]}]})");
   ASSERT_EQ(run(sh(no_plan)).exit_code, 0);
   const std::string fourth = slurp(no_plan / "report.html");
   EXPECT_EQ(count(fourth, "<svg class=\"tool-paths\""), 1U);
   EXPECT_THAT(fourth, Not(HasSubstr("no asmplan.policy files")));
+  EXPECT_THAT(fourth, HasSubstr("tool paths over the parts: no assembly meshes"));
   EXPECT_THAT(fourth, HasSubstr("P2, assembly (rrtconnect, solved, 2 beliefs)"));
+  // With the meshes the paths are drawn over the 13 other parts, ray-traced, instead of alone.
+  ASSERT_EQ(run(sh(no_plan) + " --input " + sh(chainsaw_assembly())).exit_code, 0);
+  const std::string fifth = slurp(no_plan / "report.html");
+  EXPECT_EQ(count(fifth, "<svg class=\"tool-paths\""), 0U);
+  EXPECT_EQ(count(fifth, "data-id=\"tool-paths-policy_P2\""), 1U);
+  EXPECT_THAT(fifth, HasSubstr("P2, assembly (rrtconnect, solved, 2 beliefs) among 13 parts"));
+}
+
+TEST_F(ReportCli, AsmPlanWritesThePageAsmReportMakesOfItsFolder) {
+  const fs::path step = fs::path(ASMPLAN_BINARY_DIR) / "datasets/step/plate_bolts/plate_bolts.step";
+  const std::string quick = " --planner rrtconnect --max-context 2 --placements 1 --iterations 60 --trials 4 --generations 20";
+  ASSERT_EQ(shell("cd " + sh(work(".")) + " && " + sh(tool("asm-plan")) + " " + sh(step) + " -o plan" + quick +
+                  " >/dev/null 2>&1"), 0);
+  const std::string page = slurp(work("plan/report.html"));
+  ASSERT_THAT(page, ::testing::StartsWith("<!DOCTYPE html>"));
+  // plate_bolts has 5 parts: the assembly, the exploded view and 5 steps; relations.json with its
+  // motion section, plan.json and pareto.csv are all drawn from.
+  EXPECT_EQ(count(page, "<img class=\"picture\""), 7U);
+  for (const char* note : {"no relations.json", "no plan.json", "no pareto.csv", "no motion section", "no assembly meshes"})
+    EXPECT_THAT(page, Not(HasSubstr(note)));
+  ASSERT_EQ(run("plan --input " + sh(step) + " -o again.html").exit_code, 0);
+  EXPECT_TRUE(slurp(work("again.html")) == page) << "asm-plan's report.html differs from asm-report's page of its folder";
 }
 
 TEST_F(ReportCli, BadInputIsOneLineExitTwoAndNoPage) {
@@ -160,6 +184,11 @@ TEST_F(ReportCli, BadInputIsOneLineExitTwoAndNoPage) {
   fs::remove(dir / "grasps.json");
   input("bad/policy.json", R"({"format": "asmplan.policy", "beliefs": [{"id": 0, "parent": -1}], "mean_path": []})");
   expect_bad_input(sh(dir), "policy.json: beliefs[0].mean: missing");
+  input("bad/policy.json", R"({"format": "asmplan.policy", "beliefs": [{"id": 0, "parent": -1,
+    "mean": {"translation": [0, 0, 0]}}], "mean_path": []})");
+  expect_bad_input(sh(dir), "policy.json: beliefs[0].mean.quaternion: missing");
+  input("bad/policy.json", R"({"format": "asmplan.policy", "part": "P99", "beliefs": [], "mean_path": []})");
+  expect_bad_input(sh(dir), "policy.json: part: \"P99\" is no part of relations.json");
   fs::remove(dir / "policy.json");
   // An assembly that is not the one relations.json describes.
   input("block.obj", asmplan::cli_testing::kBoxObj);

@@ -194,12 +194,17 @@ TEST(ReportToolPaths, ExploredEdgesPerParentAndTheChosenPath) {
   // A root, two children, one grandchild; the main branch root -> child 1 -> grandchild.
   const auto document = nlohmann::json::parse(R"({"format": "asmplan.policy", "part": "P2", "task": "assembly",
     "planner": "concerrt", "solved": true,
-    "beliefs": [{"id": 0, "parent": -1, "mean": {"translation": [0, 0, 0]}},
-                {"id": 1, "parent": 0, "mean": {"translation": [10, 0, 0]}},
-                {"id": 2, "parent": 0, "mean": {"translation": [0, 10, 0]}},
-                {"id": 3, "parent": 1, "mean": {"translation": [10, 0, -10]}}],
-    "mean_path": [{"translation": [0, 0, 0]}, {"translation": [10, 0, 0]}, {"translation": [10, 0, -10]}]})");
-  const ToolPaths paths = parse_policy(document, "policy.json");
+    "beliefs": [{"id": 0, "parent": -1, "mean": {"translation": [0, 0, 0], "quaternion": [1, 0, 0, 0]}},
+                {"id": 1, "parent": 0, "mean": {"translation": [10, 0, 0], "quaternion": [1, 0, 0, 0]}},
+                {"id": 2, "parent": 0, "mean": {"translation": [0, 10, 0], "quaternion": [0, 0, 0, 1]}},
+                {"id": 3, "parent": 1, "mean": {"translation": [10, 0, -10], "quaternion": [1, 0, 0, 0]}}],
+    "mean_path": [{"translation": [0, 0, 0], "quaternion": [1, 0, 0, 0]},
+                  {"translation": [10, 0, 0], "quaternion": [1, 0, 0, 0]},
+                  {"translation": [10, 0, -10], "quaternion": [1, 0, 0, 0]}]})");
+  const ToolPaths paths = parse_policy(document, "policy.json", "policy.json");
+  // [w, x, y, z] = [0, 0, 0, 1]: half a turn about z.
+  EXPECT_TRUE(paths.beliefs[2].linear().isApprox(Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix(), 1e-12));
+  EXPECT_TRUE(paths.beliefs[2].translation().isApprox(Eigen::Vector3d(0, 10, 0)));
   EXPECT_EQ(paths.parent, (std::vector<int>{-1, 0, 0, 1}));
   ASSERT_EQ(paths.chosen.size(), 3U);
   const std::string svg = tool_paths_svg(paths);
@@ -220,14 +225,94 @@ TEST(ReportToolPaths, ExploredEdgesPerParentAndTheChosenPath) {
   auto bad = document;
   bad["beliefs"][2]["parent"] = 7;
   try {
-    (void)parse_policy(bad, "policy.json");
+    (void)parse_policy(bad, "policy.json", "policy.json");
     ADD_FAILURE() << "parent 7 accepted";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("policy.json: beliefs[2].parent"));
   }
   bad = document;
   bad["mean_path"][1].erase("translation");
-  EXPECT_THROW((void)parse_policy(bad, "policy.json"), InputError);
+  EXPECT_THROW((void)parse_policy(bad, "policy.json", "policy.json"), InputError);
+  bad = document;
+  bad["beliefs"][1]["mean"]["quaternion"] = {0, 0, 0, 0};
+  EXPECT_THROW((void)parse_policy(bad, "policy.json", "policy.json"), InputError);
+}
+
+/// A camera at (0, 0, 100) looking down at the origin, y up on the picture, tan(fov / 2) = 1/2,
+/// 100 x 100 pixels: world (x, y, z) lands at pixel (50 + 100 x / (100 - z), 50 - 100 y / (100 - z)).
+geometry::Camera camera_from_above() {
+  geometry::Camera camera;
+  camera.eye = Eigen::Vector3d(0, 0, 100);
+  camera.target = Eigen::Vector3d::Zero();
+  camera.up = Eigen::Vector3d::UnitY();
+  camera.fov_y = 2.0 * std::atan(0.5);
+  camera.width = camera.height = 100;
+  return camera;
+}
+
+TEST(ReportToolPaths, SegmentOverTheSceneLandsWhereProjectedAndFadesBehindParts) {
+  // A 10 x 10 x 10 cube [-5, 5]^2 x [0, 10]: its top face spans pixels 50 -+ 100 * 5 / 90 = 44.4 .. 55.6.
+  const geometry::Mesh cube = box({-5, -5, 0}, {5, 5, 10});
+  const geometry::RayScene scene(cube);
+  const geometry::Camera camera = camera_from_above();
+  const Rgb grey{190, 190, 190}, white{255, 255, 255}, red{214, 39, 40};
+  const geometry::Image base =
+      geometry::render(scene, camera, [&](const geometry::RayHit&, const Eigen::Vector3d&) { return std::optional<Rgb>(grey); }, white);
+  ASSERT_EQ(base.at(50, 46), grey);  // the top face, seen head-on
+  geometry::Image image = base;
+  // In front of the cube (z = 20): pixel row 50 - 0 = 50, columns 50 + 100 x / 80 for x in [-30, 30]: 12.5 .. 87.5.
+  draw_segment_over_scene(image, base, camera, scene, {-30, 0, 20}, {30, 0, 20}, red, 3.0);
+  EXPECT_EQ(image.at(50, 50), red);  // over the cube, in front of it
+  EXPECT_EQ(image.at(62, 50), red);  // x = 10: 50 + 12.5
+  EXPECT_EQ(image.at(13, 50), red);  // x = -29.6 .. -28.8: near the start
+  EXPECT_EQ(image.at(10, 50), white);  // centre 10.5: 2 px beyond the end at 12.5
+  EXPECT_EQ(image.at(62, 46), white);  // off the line (rows 48.5 .. 51.5)
+  // Behind the cube (z = -10, y = 4): row 50 - 400 / 110 = 46.4, columns 50 + 100 x / 110. The cube
+  // hides the eye ray where it crosses its top (z = 10) at |x| 90 / 110 <= 5: |x| <= 6.1, columns 44.4 .. 55.6.
+  draw_segment_over_scene(image, base, camera, scene, {-30, 4, -10}, {30, 4, -10}, red, 3.0);
+  EXPECT_EQ(image.at(75, 46), red);  // centre 75.5: x = 28: beside the cube, seen
+  EXPECT_EQ(image.at(30, 46), red);  // x = -22: beside the cube, seen
+  const Rgb hidden = image.at(50, 46);  // x = 0: behind the top face
+  EXPECT_NE(hidden, red);
+  EXPECT_NE(hidden, grey);
+  EXPECT_EQ(hidden, (Rgb{static_cast<std::uint8_t>(std::lround(0.7 * 190 + 0.3 * 214)),
+                         static_cast<std::uint8_t>(std::lround(0.7 * 190 + 0.3 * 39)),
+                         static_cast<std::uint8_t>(std::lround(0.7 * 190 + 0.3 * 40))}));
+  // A segment with an end behind the eye is not drawn.
+  geometry::Image untouched = base;
+  draw_segment_over_scene(untouched, base, camera, scene, {0, 0, 200}, {10, 0, 20}, red, 3.0);
+  EXPECT_EQ(untouched.rgb, base.rgb);
+}
+
+TEST(ReportToolPaths, PictureOfAPolicyOverThePartsItWasPlannedWith) {
+  const TwoBoxes boxes;
+  // The block lifted 30 mm and lowered onto the plate: its centroid (20, 20, 14) moves 44 -> 14.
+  const auto document = nlohmann::json::parse(R"({"format": "asmplan.policy", "part": "block", "task": "assembly",
+    "planner": "rrtconnect", "solved": true,
+    "beliefs": [{"id": 0, "parent": -1, "mean": {"translation": [0, 0, 30], "quaternion": [1, 0, 0, 0]}},
+                {"id": 1, "parent": 0, "mean": {"translation": [0, 0, 0], "quaternion": [1, 0, 0, 0]}}],
+    "mean_path": [{"translation": [0, 0, 30], "quaternion": [1, 0, 0, 0]},
+                  {"translation": [0, 0, 0], "quaternion": [1, 0, 0, 0]}]})");
+  // Algorithm 2's names give the parts present as a hex mask (bit 0 = plate); others: every other part.
+  EXPECT_EQ(planned_with(parse_policy(document, "block_1.json", "x"), boxes.relations), (std::vector<bool>{true, false}));
+  EXPECT_EQ(planned_with(parse_policy(document, "block_0.json", "x"), boxes.relations), (std::vector<bool>{false, false}));
+  EXPECT_EQ(planned_with(parse_policy(document, "block_2.json", "x"), boxes.relations), (std::vector<bool>{true, false}))
+      << "a mask holding the moving part is no Algorithm 2 name";
+  EXPECT_EQ(planned_with(parse_policy(document, "mine.json", "x"), boxes.relations), (std::vector<bool>{true, false}));
+  const ToolPaths paths = parse_policy(document, "block_1.json", "x");
+  const Picture picture = tool_paths_picture(boxes.assembly, boxes.relations, paths, 200, 150);
+  EXPECT_EQ(picture.id, "tool-paths-block_1");
+  EXPECT_EQ(picture.caption, "block, assembly (rrtconnect, solved, 2 beliefs) among 1 parts");
+  const geometry::Image image = geometry::decode_png(picture.png);
+  ASSERT_EQ(image.width, 200);
+  ASSERT_EQ(image.height, 150);
+  // The chosen path is drawn (red pixels) and the plate is there (grey shades), the block is not.
+  std::size_t red = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) red += image.at(x, y) == Rgb{214, 39, 40} ? 1 : 0;
+  EXPECT_GT(red, 20U);
+  EXPECT_GT(pixels_of(image, Rgb{190, 190, 190}), 1000U);
+  EXPECT_EQ(pixels_of(image, label_colour("graspable")), 0U);
 }
 
 TEST(ReportPlots, ParetoMarkersPerRowAndPairwiseProjections) {
