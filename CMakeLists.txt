@@ -10,6 +10,15 @@ endif()
 
 option(ASMPLAN_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(ASMPLAN_BENCHMARKS "Build the benchmarks" ON)
+# The cluster build (issue 13): on by default where MPI is installed (make deps installs OpenMPI),
+# so CI runs the mpirun tests; -DASMPLAN_MPI=OFF builds the one-process jobs (parallel/).
+# Only MPI's C API is used, from C++ (MPI's CXX component without the old C++ bindings).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI QUIET COMPONENTS CXX)
+option(ASMPLAN_MPI "Distribute trials and motion plans over MPI ranks (mpirun, srun)" ${MPI_CXX_FOUND})
+if(ASMPLAN_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -40,6 +49,7 @@ endif()
 # The tool version written into every output file (DESIGN: conventions).
 add_compile_definitions(ASMPLAN_VERSION="${PROJECT_VERSION}")
 
+add_subdirectory(parallel)
 add_subdirectory(geometry)
 add_subdirectory(relations)
 add_subdirectory(motion)

@@ -7,7 +7,7 @@ target_link_libraries(asm-relations PRIVATE asmplan_cli asmplan_relations asmpla
   nlohmann_json::nlohmann_json asmplan_warnings TBB::tbb)
 
 add_executable(asm-sequence asm_sequence.cpp)
-target_link_libraries(asm-sequence PRIVATE asmplan_cli asmplan_sequencing asmplan_relations_model
+target_link_libraries(asm-sequence PRIVATE asmplan_cli asmplan_sequencing asmplan_parallel asmplan_relations_model
   nlohmann_json::nlohmann_json asmplan_warnings TBB::tbb)
 
 # asm-motion: one main and one file per subcommand (apps/motion_commands.hpp).

@@ -6,10 +6,13 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "apps/cli.hpp"
 #include "geometry/errors.hpp"
+#include "parallel/checkpoint.hpp"
+#include "parallel/jobs.hpp"
 #include "relations/part_graph.hpp"
 #include "relations/relations_io.hpp"
 #include "sequencing/plan.hpp"
@@ -69,6 +72,22 @@ void print_progress(std::size_t done, std::size_t total, std::size_t available) 
   std::cerr << "asm-sequence: " << done << "/" << total << " trials, " << share << " % available\n";
 }
 
+/// The inputs and options a trial's result depends on (not --threads, not the outputs).
+std::uint64_t run_key(const std::string& input, const TrialOptions& o, const std::string& objectives,
+                      const std::string& feasibility) {
+  return parallel::RunKey()
+      .file(input, "relations")
+      .option("trials", std::to_string(o.trials))
+      .option("generations", std::to_string(o.generations))
+      .option("population", std::to_string(o.population))
+      .option("algorithm", to_string(o.algorithm))
+      .option("init", o.init == Init::ccgi ? "ccgi" : "random")
+      .option("objectives", objectives)
+      .option("feasibility", feasibility)
+      .option("seed", std::to_string(o.seed))
+      .value();
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"asm-sequence: optimised assembly orders (NSGA-III with CCGI) from a relations.json"};
   std::string input, output, pareto, algorithm = "nsga3", init = "ccgi", objectives = "d,e", feasibility = "strict";
@@ -87,6 +106,8 @@ int run(int argc, char** argv) {
   app.add_option("--feasibility", feasibility, "sequence and motion feasibility: strict | pairwise")->capture_default_str();
   app.add_option("--seed", numbers.seed, "seed; trial t runs from (seed, t)")->capture_default_str();
   app.add_option("--threads", numbers.threads, "worker threads (default: all cores); results do not depend on it");
+  std::string checkpoint;
+  app.add_option("--checkpoint", checkpoint, "file recording finished trials; a run started again with it resumes");
   if (!cli::parse(app, argc, argv)) return 0;
 
   options.algorithm = parse_algorithm(algorithm);
@@ -96,17 +117,29 @@ int run(int argc, char** argv) {
   cli::OutputSet outputs({input});
   if (!output.empty()) outputs.claim(output, "-o");
   if (!pareto.empty()) outputs.claim(pareto, "--pareto");
+  if (!checkpoint.empty()) outputs.add_inputs({checkpoint}, "--checkpoint");
   ProblemOptions problem_options;
   problem_options.feasibility = parse_feasibility(feasibility);
   problem_options.objectives = parse_objectives(objectives);
 
   const relations::RelationSet relations = relations::read_relations(input);
   const AssemblyProblem problem(relations, problem_options);
-  for (const auto& warning : problem.warnings()) std::cerr << "asm-sequence: warning: " << warning << "\n";
+  for (const auto& warning : problem.warnings())
+    if (parallel::is_root()) std::cerr << "asm-sequence: warning: " << warning << "\n";
   const relations::PartGraph graph = relations::build_part_graph(relations);
   options.progress = [&](std::size_t done, std::size_t available) { print_progress(done, options.trials, available); };
 
-  const TrialsResult result = run_trials(problem, graph, options);
+  std::unique_ptr<parallel::Checkpoint> record;
+  parallel::on_root([&] {
+    if (checkpoint.empty()) return;
+    record = std::make_unique<parallel::Checkpoint>(checkpoint, "asm-sequence", run_key(input, options, objectives, feasibility),
+                                                    options.trials);
+    if (record->recorded() > 0)
+      std::cerr << "asm-sequence: " << checkpoint << ": resuming, " << record->recorded() << " of " << options.trials
+                << " trials done\n";
+  });
+  const TrialsResult result = run_trials(problem, graph, options, record ? record->records() : parallel::Records{});
+  if (!parallel::is_root()) return 0;  // the root writes the outputs
   const std::string plan = plan_json(problem, graph, options, result, std::filesystem::path(input).filename().string()).dump(2) + "\n";
   if (!pareto.empty()) outputs.set(pareto, pareto_csv(problem, result));
   if (!output.empty()) outputs.set(output, plan);
@@ -118,5 +151,6 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const asmplan::parallel::Session session(argc, argv);
   return asmplan::cli::run("asm-sequence", [&] { return run(argc, argv); });
 }

@@ -7,5 +7,5 @@ add_library(asmplan_sequencing STATIC ${ASMPLAN_SEQUENCING_SOURCES})
 target_include_directories(asmplan_sequencing PUBLIC ${PROJECT_SOURCE_DIR})
 # Links the RelationSet model only, never CGAL (DESIGN).
 target_link_libraries(asmplan_sequencing
-  PUBLIC asmplan_moea asmplan_relations_model TBB::tbb
+  PUBLIC asmplan_moea asmplan_relations_model asmplan_parallel TBB::tbb
   PRIVATE asmplan_warnings)

@@ -1,15 +1,10 @@
 #include "sequencing/trials.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-
 #include <algorithm>
-#include <atomic>
-#include <mutex>
 #include <stdexcept>
 
 #include "geometry/errors.hpp"
+#include "parallel/bytes.hpp"
 #include "sequencing/optimiser.hpp"
 #include "sequencing/random_keys.hpp"
 
@@ -148,36 +143,78 @@ TrialBest run_trial(const AssemblyProblem& problem, const relations::PartGraph& 
   return run_permutation_trial(problem, options, std::move(initial), rng, tracker);
 }
 
-TrialsResult run_trials(const AssemblyProblem& problem, const relations::PartGraph& graph, const TrialOptions& options) {
+std::string encode_trial(const TrialBest& best, const ParetoArchive& archive) {
+  parallel::ByteWriter out;
+  auto individual = [&](const Order& order, const Evaluation& e) {
+    out.ints(order);
+    out.f64s(e.f);
+    out.f64(e.violation);
+  };
+  individual(best.order, best.e);
+  out.u64(archive.members().size());
+  for (const auto& m : archive.members()) individual(m.x, m.e);
+  return std::move(out).bytes();
+}
+
+TrialBest decode_trial(const std::string& bytes, ParetoArchive& archive) {
+  parallel::ByteReader in(bytes);
+  auto individual = [&]() {
+    Individual<Order> x;
+    x.x = in.ints<int>();
+    x.e.f = in.f64s();
+    x.e.violation = in.f64();
+    return x;
+  };
+  const Individual<Order> best = individual();
+  for (std::uint64_t n = in.u64(); n > 0; --n) {
+    const Individual<Order> m = individual();
+    archive.offer(m.x, m.e);
+  }
+  if (!in.done()) throw std::runtime_error("trial record longer than its contents");
+  return {best.x, best.e};
+}
+
+TrialsResult run_trials(const AssemblyProblem& problem, const relations::PartGraph& graph, const TrialOptions& options,
+                        const parallel::Records& records) {
   if (options.trials == 0) throw InputError("--trials must be at least 1");
   if (options.population < 4) throw InputError("--population must be at least 4, got " + std::to_string(options.population));
   TrialsResult result;
   result.population = effective_population(options);
-  result.best.resize(options.trials);
-  std::vector<ParetoArchive> archives(options.trials);
 
-  std::atomic<std::size_t> done{0}, available{0};
-  std::mutex report;
-  const std::size_t step = std::max<std::size_t>(1, (options.trials + 19) / 20);  // every 5 %
-  auto one = [&](std::size_t t) {
-    result.best[t] = run_trial(problem, graph, options, t, &archives[t]);
-    if (result.best[t].available()) ++available;
-    const std::size_t finished = ++done;
-    if (options.progress && (finished % step == 0 || finished == options.trials)) {
-      const std::lock_guard lock(report);
-      options.progress(finished, available.load());
-    }
+  // Progress over the trials done so far (known ones first), every 5 %.
+  std::size_t done = 0, available = 0;
+  const std::size_t step = std::max<std::size_t>(1, (options.trials + 19) / 20);
+  auto count = [&](const std::string& record) {
+    ParetoArchive ignored;
+    ++done;
+    if (decode_trial(record, ignored).available()) ++available;
   };
-  tbb::task_arena arena(options.threads == 0 ? tbb::task_arena::automatic : static_cast<int>(options.threads));
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, options.trials, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t t = r.begin(); t != r.end(); ++t) one(t);
-    });
-  });
+  for (const auto& known : records.known)
+    if (known) count(*known);
+  parallel::Records tracked{records.known, [&](std::size_t t, const std::string& record) {
+                              if (records.on_result) records.on_result(t, record);
+                              count(record);
+                              if (options.progress && (done % step == 0 || done == options.trials))
+                                options.progress(done, available);
+                            }};
+  parallel::Jobs jobs;
+  jobs.count = options.trials;
+  jobs.threads = options.threads;
+  jobs.run = [&](std::size_t t) {
+    ParetoArchive archive;
+    const TrialBest best = run_trial(problem, graph, options, t, &archive);
+    return encode_trial(best, archive);
+  };
+  const std::vector<std::string> trials = parallel::distribute(jobs, tracked);
 
+  // Merged in trial order: the front is the same whoever ran each trial.
+  result.best.reserve(trials.size());
   ParetoArchive merged;
-  for (const auto& archive : archives)
+  for (const std::string& record : trials) {
+    ParetoArchive archive;
+    result.best.push_back(decode_trial(record, archive));
     for (const auto& m : archive.members()) merged.offer(m.x, m.e);
+  }
   result.pareto = merged.sorted();
   return result;
 }

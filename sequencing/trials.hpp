@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "parallel/jobs.hpp"
 #include "relations/part_graph.hpp"
 #include "sequencing/ccgi.hpp"
 #include "sequencing/optimiser.hpp"
@@ -73,7 +74,16 @@ struct TrialsResult {
 TrialBest run_trial(const AssemblyProblem& problem, const relations::PartGraph& graph, const TrialOptions& options,
                     std::size_t trial, ParetoArchive* archive = nullptr);
 
-/// All trials. Throws InputError for impossible options (no trials, population < 4).
-TrialsResult run_trials(const AssemblyProblem& problem, const relations::PartGraph& graph, const TrialOptions& options);
+/// A trial's outcome as bytes (its best and its archive), the unit parallel::distribute moves
+/// between ranks and a checkpoint stores (issue 13); decode_trial(encode_trial(x)) == x bit for bit.
+std::string encode_trial(const TrialBest& best, const ParetoArchive& archive);
+TrialBest decode_trial(const std::string& bytes, ParetoArchive& archive);
+
+/// All trials, over the ranks of an MPI run and each rank's threads (parallel/jobs.hpp): results
+/// merged in trial order, so the same on any rank and thread count. `records`: trials already
+/// done (a checkpoint) and a hook for each newly finished one. Throws InputError for impossible
+/// options (no trials, population < 4). Collective under MPI: every rank calls it.
+TrialsResult run_trials(const AssemblyProblem& problem, const relations::PartGraph& graph, const TrialOptions& options,
+                        const parallel::Records& records = {});
 
 }  // namespace asmplan::sequencing
