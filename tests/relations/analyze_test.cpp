@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -320,55 +321,45 @@ TEST_F(Chainsaw, SameResultWithOneAndTwoThreads) {
   EXPECT_EQ(one, to_json(*relations_).dump());
 }
 
-TEST(Analyze, PrimitivesSuiteMatchesItsGroundTruth) {
-  const json index = read_json(kDatasets / "primitives/index.json");
-  ASSERT_GE(index["cases"].size(), 40U);
+/// Every case of the generated suite build/datasets/`suite` (listed in its index.json) against its
+/// expected.json: the SPEC 3.1 identities, the contacts and the removal; `also` runs the suite's own
+/// checks on each case's name and result. Returns the number of cases.
+std::size_t expect_suite_matches(const std::string& suite,
+                                 const std::function<void(const std::string&, const RelationSet&)>& also = {}) {
+  const json index = read_json(kDatasets / suite / "index.json");
   for (const auto& c : index["cases"]) {
     const std::string name = c["name"];
-    const fs::path dir = kDatasets / "primitives" / name;
+    const fs::path dir = kDatasets / suite / name;
     const RelationSet rs = analyze_file(dir / "assembly.json");
     const json expected = read_json(dir / "expected.json");
     expect_sane(rs);
     expect_contacts_match(rs, expected, name);
     expect_removal_matches(rs, expected, name);
+    if (also) also(name, rs);
   }
+  return index["cases"].size();
 }
+
+TEST(Analyze, PrimitivesSuiteMatchesItsGroundTruth) { EXPECT_GE(expect_suite_matches("primitives"), 40U); }
 
 // SPEC 3.2 real tessellations and SPEC 3 threads (datasets/realcad/README.md): every case's
 // category, both DoCs, free motions and removal directions, and no interference warning (the
 // shafts' corners reach past the bores' facets by less than eps; a thread's overlap is a note).
 TEST(Analyze, RealCadSuiteMatchesItsGroundTruth) {
-  const json index = read_json(kDatasets / "realcad/index.json");
-  ASSERT_GE(index["cases"].size(), 7U);
-  for (const auto& c : index["cases"]) {
-    const std::string name = c["name"];
-    const fs::path dir = kDatasets / "realcad" / name;
-    const RelationSet rs = analyze_file(dir / "assembly.json");
-    expect_sane(rs);
-    expect_contacts_match(rs, read_json(dir / "expected.json"), name);
-    expect_removal_matches(rs, read_json(dir / "expected.json"), name);
+  const std::size_t cases = expect_suite_matches("realcad", [](const std::string& name, const RelationSet& rs) {
     for (const RelationFinding& f : rs.findings) EXPECT_NE(f.kind, "interference") << name << ": " << f.message;
     if (name.ends_with("_thread")) {
       for (const Contact& contact : rs.contacts)
         EXPECT_TRUE(std::any_of(contact.patches.begin(), contact.patches.end(), [](const Patch& p) { return p.thread; })) << name;
     }
-  }
+  });
+  EXPECT_GE(cases, 7U);
 }
 
 TEST(Analyze, ContactsSuiteMatchesItsGroundTruth) {
   // Line and point contacts (SPEC 3: counted in X^ct, category other, DoC by kinematics) and the one
   // tolerance per assembly (gears_gap: both gears, 0.2 mm above the plate, rest on it).
-  const json index = read_json(kDatasets / "contacts/index.json");
-  ASSERT_EQ(index["cases"].size(), 5U);
-  for (const auto& c : index["cases"]) {
-    const std::string name = c["name"];
-    const fs::path dir = kDatasets / "contacts" / name;
-    const RelationSet rs = analyze_file(dir / "assembly.json");
-    const json expected = read_json(dir / "expected.json");
-    expect_sane(rs);
-    expect_contacts_match(rs, expected, name);
-    expect_removal_matches(rs, expected, name);
-  }
+  EXPECT_EQ(expect_suite_matches("contacts"), 5U);
 }
 
 TEST(Analyze, LineAndPointContactsHaveNoAreaAndTheirOwnPoints) {
