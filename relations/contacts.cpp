@@ -629,19 +629,22 @@ ContactResult find_contacts(const geometry::Assembly& assembly, const ContactOpt
 
   const double eps = options.tolerance ? *options.tolerance : default_tolerance(assembly);
   std::vector<std::pair<int, int>> pairs;
-  std::vector<char> involved(parts.size(), 0);
+  // Per part: its partners' boxes grown by eps, where every triangle the pair analysis looks at lies
+  // (triangle_boxes' region), so the cylinder search runs there only (analyse_surface_near).
+  std::vector<std::vector<Eigen::AlignedBox3d>> near(parts.size());
   for (int i = 0; i < n; ++i)
     for (int k = i + 1; k < n; ++k) {
-      if (!grown(parts[static_cast<std::size_t>(i)].bbox, eps).intersects(parts[static_cast<std::size_t>(k)].bbox))
-        continue;
+      const auto &a = parts[static_cast<std::size_t>(i)], &b = parts[static_cast<std::size_t>(k)];
+      if (!grown(a.bbox, eps).intersects(b.bbox)) continue;
       pairs.emplace_back(i, k);
-      involved[static_cast<std::size_t>(i)] = involved[static_cast<std::size_t>(k)] = 1;
+      near[static_cast<std::size_t>(i)].push_back(grown(b.bbox, eps));
+      near[static_cast<std::size_t>(k)].push_back(grown(a.bbox, eps));
     }
 
   std::vector<PartData> data(parts.size());
   tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t p) {
-    if (!involved[p]) return;
-    data[p].surface = analyse_surface(parts[p].mesh, options.parallel_angle_deg);
+    if (near[p].empty()) return;
+    data[p].surface = analyse_surface_near(parts[p].mesh, near[p], options.parallel_angle_deg);
     data[p].solid = std::make_unique<SolidQueries>(parts[p].mesh);
     data[p].centroid = part_centroid(parts[p]);
   });

@@ -89,6 +89,7 @@ struct Facet {
 struct Facets {
   std::vector<Facet> facets;
   std::vector<std::vector<int>> curved_neighbours;  ///< per facet: facets meeting it at 0.05..31 deg
+  std::vector<std::vector<int>> curved_joint_of;    ///< per facet: index into curved_joints of each neighbour's joint
   std::vector<std::pair<int, int>> curved_joints;   ///< (a, b), a < b, in order of discovery
 };
 
@@ -173,6 +174,7 @@ Facets build_facets(const geometry::Mesh& mesh, const std::vector<int>& id, cons
     }
   }
   out.curved_neighbours.resize(out.facets.size());
+  out.curved_joint_of.resize(out.facets.size());
   for (const auto& [a, b] : neighbours) {
     const int fa = facet_of[static_cast<std::size_t>(a)], fb = facet_of[static_cast<std::size_t>(b)];
     if (fa == fb) continue;
@@ -183,6 +185,9 @@ Facets build_facets(const geometry::Mesh& mesh, const std::vector<int>& id, cons
     if (std::find(list.begin(), list.end(), fb) != list.end()) continue;
     list.push_back(fb);
     out.curved_neighbours[static_cast<std::size_t>(fb)].push_back(fa);
+    const auto joint = static_cast<int>(out.curved_joints.size());
+    out.curved_joint_of[static_cast<std::size_t>(fa)].push_back(joint);
+    out.curved_joint_of[static_cast<std::size_t>(fb)].push_back(joint);
     out.curved_joints.emplace_back(std::min(fa, fb), std::max(fa, fb));
   }
   return out;
@@ -289,23 +294,22 @@ struct Model {
   [[nodiscard]] Vec2 project(const Vec3& p) const { return {(p - origin).dot(e1), (p - origin).dot(e2)}; }
 };
 
+/// Seeds and growth of the cylinder search within a set of facets (the facets near another part in
+/// the contact search, or all); see grown_from for what happens at its border.
 class CylinderFinder {
  public:
-  CylinderFinder(const geometry::Mesh& mesh, const Facets& facets, double parallel_angle)
+  CylinderFinder(const geometry::Mesh& mesh, const Facets& facets, double parallel_angle, std::vector<char> in_scope)
       : mesh_(mesh), facets_(facets), sin_tilt_(std::sin(std::min(parallel_angle, kMaxTilt))), cos_tol_(std::cos(parallel_angle)),
-        assigned_(facets.facets.size(), false), failed_(facets.facets.size(), false), visit_mark_(facets.facets.size(), 0) {}
+        in_scope_(std::move(in_scope)), assigned_(facets.facets.size(), false), failed_(facets.facets.size(), false),
+        visit_mark_(facets.facets.size(), 0) {}
 
   std::vector<CylinderSurface> run() {
     std::vector<CylinderSurface> out;
-    for (const auto& [a, b] : facets_.curved_joints) {
-      if (assigned_[static_cast<std::size_t>(a)] || assigned_[static_cast<std::size_t>(b)]) continue;
-      // Both facets already in a region that made no cylinder: seeding there again would regrow
-      // about the same region (quadratic on a finely tessellated sphere or thread, issue 12).
-      if (failed_[static_cast<std::size_t>(a)] && failed_[static_cast<std::size_t>(b)]) continue;
-      auto found = grown_from(a, b, facet(a).normal.cross(facet(b).normal));
-      // Twisted side triangles tilt both ways, so two of them need not meet along the axis: then the
-      // axis of their neighbourhood's normals.
-      if (!found) found = grown_from(a, b, neighbourhood_axis(a, b));
+    for (std::size_t j = 0; j < facets_.curved_joints.size(); ++j) {
+      const auto [a, b] = facets_.curved_joints[j];
+      if (!in_scope(a, b) || !seedable(a, b)) continue;
+      auto found = attempt(a, b, true);
+      if (undecided_) found = judged_whole(a, b, j);
       if (!found) continue;
       for (int f : found->first) assigned_[static_cast<std::size_t>(f)] = true;
       out.push_back(surface(found->first, found->second));
@@ -314,20 +318,85 @@ class CylinderFinder {
   }
 
  private:
+  using Found = std::optional<std::pair<std::vector<int>, Model>>;
+
+  [[nodiscard]] bool in_scope(int a, int b) const {
+    return in_scope_[static_cast<std::size_t>(a)] && in_scope_[static_cast<std::size_t>(b)];
+  }
+
+  [[nodiscard]] bool seedable(int a, int b) const {
+    if (assigned_[static_cast<std::size_t>(a)] || assigned_[static_cast<std::size_t>(b)]) return false;
+    // Both facets already in a region that made no cylinder: seeding there again would regrow
+    // about the same region (quadratic on a finely tessellated sphere or thread, issue 12).
+    return !(failed_[static_cast<std::size_t>(a)] && failed_[static_cast<std::size_t>(b)]);
+  }
+
+  /// The cylinder seeded at the curved joint (a, b), or nullopt. `scoped`: grown within the scope,
+  /// and undecided_ tells when that cannot judge it (see grown_from).
+  [[nodiscard]] Found attempt(int a, int b, bool scoped) {
+    undecided_ = false;
+    auto found = grown_from(a, b, facet(a).normal.cross(facet(b).normal), scoped);
+    if (found || undecided_) return found;
+    // Twisted side triangles tilt both ways, so two of them need not meet along the axis: then the
+    // axis of their neighbourhood's normals.
+    return grown_from(a, b, neighbourhood_axis(a, b), scoped);
+  }
+
+  /// A candidate at joint `j` = (a, b) that reaches beyond the scope, judged as the search over the
+  /// whole part judges it: grown over all facets, and when that makes a cylinder, seeded at its first
+  /// joint in discovery order (the whole-part search meets it there, outside the scope), so its
+  /// axis, radius and extent are those analyse_surface gives it bit for bit.
+  [[nodiscard]] Found judged_whole(int a, int b, std::size_t j) {
+    Found whole = attempt(a, b, false);
+    if (!whole) return whole;
+    const std::vector<int>& members = whole->first;  // ascending
+    std::vector<int> earlier;
+    for (int f : members)
+      for (std::size_t k = 0; k < facets_.curved_neighbours[static_cast<std::size_t>(f)].size(); ++k) {
+        const int g = facets_.curved_neighbours[static_cast<std::size_t>(f)][k];
+        const int joint = facets_.curved_joint_of[static_cast<std::size_t>(f)][k];
+        if (f < g && static_cast<std::size_t>(joint) < j && std::binary_search(members.begin(), members.end(), g))
+          earlier.push_back(joint);
+      }
+    std::sort(earlier.begin(), earlier.end());
+    for (int joint : earlier) {
+      const auto [c, d] = facets_.curved_joints[static_cast<std::size_t>(joint)];
+      if (in_scope(c, d) || !seedable(c, d)) continue;  // in the scope: tried before, in order
+      if (Found first = attempt(c, d, false)) return first;
+    }
+    return whole;
+  }
+
   /// The cylinder grown from the curved joint (a, b) with a first axis estimate, and its members, or
-  /// nullopt when the facets there make no cylinder.
-  [[nodiscard]] std::optional<std::pair<std::vector<int>, Model>> grown_from(int a, int b, const Vec3& axis) {
+  /// nullopt when the facets there make no cylinder. `scoped`: growth stays within the scope; when it
+  /// met a fitting facet beyond it and the candidate makes a cylinder or has too few facets in the
+  /// scope to judge (refit impossible, fewer than 3), nullopt with undecided_ set, for judged_whole:
+  /// a shaft partly inside the other part's box is found whole. A candidate failing a shape test
+  /// (steps, band fill, double curvature) within the scope is not judged again: a sphere's meridian
+  /// strip (issue 12) fails near the other part as it does whole, and regrowing every one would
+  /// cost the whole sphere again.
+  [[nodiscard]] Found grown_from(int a, int b, const Vec3& axis, bool scoped) {
     auto model = seed_model(a, b, axis);
     if (!model) return std::nullopt;
-    std::vector<int> grown = grow({a, b}, *model);
-    if (!refit(grown, *model)) return std::nullopt;
-    grown = grow({a, b}, *model);
-    if (grown.size() < 3 || !refit(grown, *model) || !uniform_steps(grown, *model) || !fills_band(grown, *model) ||
-        doubly_curved(grown, *model)) {
+    truncated_ = false;
+    std::vector<int> grown = grow({a, b}, *model, scoped);
+    const bool refitted = refit(grown, *model);
+    if (!refitted) return undecided(scoped);
+    grown = grow({a, b}, *model, scoped);
+    const bool judged = grown.size() >= 3 && refit(grown, *model);
+    if (!judged && scoped && truncated_) return undecided(scoped);
+    if (!judged || !uniform_steps(grown, *model) || !fills_band(grown, *model) || doubly_curved(grown, *model)) {
       for (int f : grown) failed_[static_cast<std::size_t>(f)] = true;
       return std::nullopt;
     }
+    if (scoped && truncated_) return undecided(scoped);
     return std::pair{std::move(grown), *model};
+  }
+
+  /// nullopt; undecided_ when the scoped growth just made was truncated.
+  Found undecided(bool scoped) {
+    undecided_ = scoped && truncated_;
+    return std::nullopt;
   }
 
   /// Smallest eigenvector of sum n n^T over a, b and the facets within two curved joints of them.
@@ -462,10 +531,11 @@ class CylinderFinder {
     return m;
   }
 
-  /// Breadth-first growth over curved joints from the seeds, keeping facets that fit the model.
+  /// Breadth-first growth over curved joints from the seeds, keeping facets that fit the model
+  /// (`scoped`: only facets in the scope; a fitting facet beyond it sets truncated_).
   /// Visits are stamped with a per-call number, so a call costs its own growth, not the part's
   /// facet count: a finely tessellated sphere has a failed seed at every joint (issue 12, scale).
-  [[nodiscard]] std::vector<int> grow(const std::vector<int>& seeds, const Model& m) {
+  [[nodiscard]] std::vector<int> grow(const std::vector<int>& seeds, const Model& m, bool scoped) {
     std::vector<int> members;
     ++stamp_;
     auto visited = [&](int f) -> bool {
@@ -485,8 +555,11 @@ class CylinderFinder {
       queue.pop_front();
       members.push_back(f);
       for (int g : facets_.curved_neighbours[static_cast<std::size_t>(f)]) {
-        if (assigned_[static_cast<std::size_t>(g)] || visited(g)) continue;
-        if (fits(g, m)) queue.push_back(g);
+        if (assigned_[static_cast<std::size_t>(g)] || visited(g) || !fits(g, m)) continue;
+        if (scoped && !in_scope_[static_cast<std::size_t>(g)])
+          truncated_ = true;
+        else
+          queue.push_back(g);
       }
     }
     std::sort(members.begin(), members.end());
@@ -673,6 +746,9 @@ class CylinderFinder {
   const geometry::Mesh& mesh_;
   const Facets& facets_;
   double sin_tilt_, cos_tol_;
+  std::vector<char> in_scope_;  ///< per facet: seeds and scoped growth only here
+  bool truncated_ = false;      ///< a scoped growth of the current candidate met a fitting facet beyond the scope
+  bool undecided_ = false;      ///< the last scoped attempt needs judging over the whole part
   std::vector<bool> assigned_;
   std::vector<bool> failed_;  ///< per facet: member of a grown region that made no cylinder
   std::vector<unsigned> visit_mark_;  ///< per facet: the grow() call that last visited it
@@ -774,9 +850,26 @@ std::vector<CylinderSurface> with_threads(std::vector<CylinderSurface> cylinders
   return out;
 }
 
-}  // namespace
+/// Per facet: whether one of its triangles' bounding boxes meets one of `near` (all when nullptr).
+std::vector<char> facets_near(const geometry::Mesh& mesh, const Facets& facets,
+                              const std::vector<Eigen::AlignedBox3d>* near) {
+  std::vector<char> out(facets.facets.size(), near ? 0 : 1);
+  if (!near) return out;
+  for (std::size_t f = 0; f < facets.facets.size(); ++f)
+    for (int t : facets.facets[f].triangles) {
+      Eigen::AlignedBox3d box(mesh.corner(static_cast<std::size_t>(t), 0));
+      box.extend(mesh.corner(static_cast<std::size_t>(t), 1));
+      box.extend(mesh.corner(static_cast<std::size_t>(t), 2));
+      if (std::any_of(near->begin(), near->end(), [&](const Eigen::AlignedBox3d& b) { return b.intersects(box); })) {
+        out[f] = 1;
+        break;
+      }
+    }
+  return out;
+}
 
-MeshSurface analyse_surface(const geometry::Mesh& mesh, double parallel_angle_deg) {
+MeshSurface analysed(const geometry::Mesh& mesh, double parallel_angle_deg,
+                     const std::vector<Eigen::AlignedBox3d>* near) {
   MeshSurface out;
   const std::size_t n = mesh.triangles.size();
   out.normals.assign(n, Vec3::Zero());
@@ -794,10 +887,22 @@ MeshSurface analyse_surface(const geometry::Mesh& mesh, double parallel_angle_de
   out.facet_of.assign(n, -1);
   for (std::size_t f = 0; f < facets.facets.size(); ++f)
     for (int t : facets.facets[f].triangles) out.facet_of[static_cast<std::size_t>(t)] = static_cast<int>(f);
-  out.cylinders = with_threads(CylinderFinder(mesh, facets, parallel_angle_deg * kDegree).run(), mesh, out, facets);
+  CylinderFinder finder(mesh, facets, parallel_angle_deg * kDegree, facets_near(mesh, facets, near));
+  out.cylinders = with_threads(finder.run(), mesh, out, facets);
   for (std::size_t c = 0; c < out.cylinders.size(); ++c)
     for (int t : out.cylinders[c].triangles) out.cylinder_of[static_cast<std::size_t>(t)] = static_cast<int>(c);
   return out;
+}
+
+}  // namespace
+
+MeshSurface analyse_surface(const geometry::Mesh& mesh, double parallel_angle_deg) {
+  return analysed(mesh, parallel_angle_deg, nullptr);
+}
+
+MeshSurface analyse_surface_near(const geometry::Mesh& mesh, const std::vector<Eigen::AlignedBox3d>& near,
+                                 double parallel_angle_deg) {
+  return analysed(mesh, parallel_angle_deg, &near);
 }
 
 std::optional<Patch> cylinder_contact(const CylinderSurface& reference, const geometry::Mesh& reference_mesh,

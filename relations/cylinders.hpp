@@ -3,6 +3,7 @@
 /// (shaft in hole, recognised as a cylinder, not as its facets)"; a 96-gon hole and a 40-gon peg
 /// must make one cylindrical contact even though no two of their facets are parallel.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <vector>
 
@@ -61,6 +62,20 @@ struct MeshSurface {
  * perpendicular-normal or on-circle tests.
  */
 MeshSurface analyse_surface(const geometry::Mesh& mesh, double parallel_angle_deg = 5.0);
+
+/**
+ * analyse_surface with the cylinder search seeded and grown only on the facets having a triangle
+ * whose bounding box meets one of `near` (the contact search: the other parts' boxes grown by eps,
+ * where a cylinder contact's surfaces lie). Issue 12: a 1M-triangle sphere touching another part
+ * costs its few facets near the contact, not a failed growth along every meridian.
+ *
+ * A cylinder found there whose growth met a fitting facet outside is grown again from the same
+ * seed over the whole part, so it has the members, axis, radius and extent analyse_surface gives
+ * it; cylinders with no facet near are left out. Normals, areas, facets, welded ids and the
+ * helical threads are those of the whole part.
+ */
+MeshSurface analyse_surface_near(const geometry::Mesh& mesh, const std::vector<Eigen::AlignedBox3d>& near,
+                                 double parallel_angle_deg = 5.0);
 
 /**
  * The cylindrical contact between a surface of the reference part and one of the moving part, or

@@ -11,11 +11,18 @@ namespace {
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 
-/// Edges of a mesh, each once (welded by vertex index), in ascending order.
-std::vector<std::pair<int, int>> unique_edges(const geometry::Mesh& mesh) {
+/// Edges of a mesh whose bounding box meets `region`, each once (welded by vertex index), in
+/// ascending order. Filtered before the sort: the region is the small common box of two parts, so a
+/// 1M-triangle part sorts only its few edges there, not all 3M (issue 12, scale).
+std::vector<std::pair<int, int>> unique_edges(const geometry::Mesh& mesh, const Eigen::AlignedBox3d& region) {
   std::vector<std::pair<int, int>> edges;
   for (const auto& t : mesh.triangles)
-    for (std::size_t c = 0; c < 3; ++c) edges.emplace_back(std::minmax(t[c], t[(c + 1) % 3]));
+    for (std::size_t c = 0; c < 3; ++c) {
+      const auto [i, j] = std::minmax(t[c], t[(c + 1) % 3]);
+      Eigen::AlignedBox3d box(mesh.vertices[static_cast<std::size_t>(i)]);
+      box.extend(mesh.vertices[static_cast<std::size_t>(j)]);
+      if (box.intersects(region)) edges.emplace_back(i, j);
+    }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   return edges;
@@ -38,12 +45,10 @@ void add_touches(const geometry::Mesh& from, const SolidQueries& onto, const Eig
     if (near && near->normal.dot(near->face_normal) >= cos_tol) add(v, near->point, near->normal);
   }
   std::vector<SolidQueries::SegmentPiece> pieces;
-  for (const auto& [i, j] : unique_edges(from)) {
+  for (const auto& [i, j] : unique_edges(from, region)) {
     const Vec3& a = from.vertices[static_cast<std::size_t>(i)];
     const Vec3& b = from.vertices[static_cast<std::size_t>(j)];
-    Eigen::AlignedBox3d box(a);
-    box.extend(b);
-    if (a == b || !box.intersects(region)) continue;
+    if (a == b) continue;
     pieces.clear();
     onto.segment_on_faces(a, b, eps, pieces);
     for (const auto& piece : pieces) {

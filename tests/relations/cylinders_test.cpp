@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -47,6 +48,37 @@ TEST(AnalyseSurface, TubeHasAConcaveHoleAndAConvexOutside) {
     }
   }
   EXPECT_EQ(holes, 1);
+}
+
+// Issue 12: the contact search looks for cylinders near the other part only. A box against one side
+// of a tube's outside meets 3 of its 96 facets: the outside is still found whole, bit for bit as on
+// the whole part (grown again from its seed once growth met fitting facets beyond the box); the
+// hole, no facet of which is near, is left out.
+TEST(AnalyseSurfaceNear, CylinderMeetingTheBoxIsFoundWholeOthersAreLeftOut) {
+  const geometry::Mesh tube = geometry::tube(5.0, 15.0, 0.0, 10.0, 96);
+  const MeshSurface whole = analyse_surface(tube);
+  const std::vector<Eigen::AlignedBox3d> near = {
+      Eigen::AlignedBox3d(Eigen::Vector3d(14.99, -0.5, 2.0), Eigen::Vector3d(20.0, 0.5, 8.0))};
+  const MeshSurface part = analyse_surface_near(tube, near);
+  ASSERT_EQ(part.cylinders.size(), 1U);
+  const CylinderSurface& found = part.cylinders[0];
+  const auto outside = std::find_if(whole.cylinders.begin(), whole.cylinders.end(),
+                                    [](const CylinderSurface& c) { return c.convex; });
+  ASSERT_NE(outside, whole.cylinders.end());
+  EXPECT_TRUE(found.convex);
+  EXPECT_EQ(found.triangles, outside->triangles);
+  EXPECT_EQ(found.triangles.size(), 192U);
+  EXPECT_EQ(found.radius, outside->radius);
+  EXPECT_EQ(found.axis, outside->axis);
+  EXPECT_EQ(found.axis_point, outside->axis_point);
+  EXPECT_EQ(found.axis_min, outside->axis_min);
+  EXPECT_EQ(found.axis_max, outside->axis_max);
+  EXPECT_EQ(part.normals, whole.normals);
+  EXPECT_EQ(part.facet_of, whole.facet_of);
+  // Nothing near: no cylinder at all.
+  const std::vector<Eigen::AlignedBox3d> far = {
+      Eigen::AlignedBox3d(Eigen::Vector3d(30.0, 30.0, 30.0), Eigen::Vector3d(31.0, 31.0, 31.0))};
+  EXPECT_TRUE(analyse_surface_near(tube, far).cylinders.empty());
 }
 
 TEST(AnalyseSurface, PrismsBoxesSpheresAndConesAreNotCylinders) {
