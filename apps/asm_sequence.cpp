@@ -63,21 +63,44 @@ void apply_numeric_options(const NumericOptions& text, TrialOptions& options) {
                      " evaluations per trial, more than " + std::to_string(kMaxEvaluationsPerTrial) + " (one trial would run for hours)");
 }
 
-void print_progress(std::size_t done, std::size_t total, std::size_t available) {
+/// `what`: empty for the run itself, "--compare-algorithms nsga2: " for a comparison run.
+void print_progress(const std::string& what, std::size_t done, std::size_t total, std::size_t available) {
   char share[32];
   std::snprintf(share, sizeof share, "%.1f", 100.0 * static_cast<double>(available) / static_cast<double>(done));
-  std::cerr << "asm-sequence: " << done << "/" << total << " trials, " << share << " % available\n";
+  std::cerr << "asm-sequence: " << what << done << "/" << total << " trials, " << share << " % available\n";
+}
+
+/// Every algorithm run with `options` otherwise unchanged, in a fixed order; the run already made
+/// (`options.algorithm`, `result`) is reused, so its row is the plan's available rate.
+std::vector<std::pair<Algorithm, TrialsResult>> compare_algorithms(const AssemblyProblem& problem,
+                                                                   const relations::PartGraph& graph,
+                                                                   const TrialOptions& options, const TrialsResult& result) {
+  std::vector<std::pair<Algorithm, TrialsResult>> runs;
+  for (const Algorithm algorithm : {Algorithm::nsga3, Algorithm::nsga2, Algorithm::mopso}) {
+    if (algorithm == options.algorithm) {
+      runs.emplace_back(algorithm, result);
+      continue;
+    }
+    TrialOptions other = options;
+    other.algorithm = algorithm;
+    const std::string what = std::string("--compare-algorithms ") + to_string(algorithm) + ": ";
+    other.progress = [&](std::size_t done, std::size_t available) { print_progress(what, done, options.trials, available); };
+    runs.emplace_back(algorithm, run_trials(problem, graph, other));
+  }
+  return runs;
 }
 
 int run(int argc, char** argv) {
   CLI::App app{"asm-sequence: optimised assembly orders (NSGA-III with CCGI) from a relations.json"};
-  std::string input, output, pareto, algorithm = "nsga3", init = "ccgi", objectives = "d,e", feasibility = "strict";
+  std::string input, output, pareto, compare, algorithm = "nsga3", init = "ccgi", objectives = "d,e", feasibility = "strict";
   TrialOptions options;
   NumericOptions numbers{std::to_string(options.trials), std::to_string(options.generations),
                          std::to_string(options.population), std::to_string(options.seed), ""};
   app.add_option("relations", input, "relations.json (asm-relations output or hand-written)")->required();
   app.add_option("-o,--output", output, "plan.json to write (default: standard output)");
   app.add_option("--pareto", pareto, "pareto.csv to write: the non-dominated available orders of all trials");
+  app.add_option("--compare-algorithms", compare,
+                 "asmplan.comparison file to write: the available rate of nsga3, nsga2 and mopso run with the same options");
   app.add_option("--trials", numbers.trials, "independent trials T^i")->capture_default_str();
   app.add_option("--generations", numbers.generations, "generations per trial T^g")->capture_default_str();
   app.add_option("--population", numbers.population, "population (swarm) size")->capture_default_str();
@@ -96,6 +119,7 @@ int run(int argc, char** argv) {
   cli::OutputSet outputs({input});
   if (!output.empty()) outputs.claim(output, "-o");
   if (!pareto.empty()) outputs.claim(pareto, "--pareto");
+  if (!compare.empty()) outputs.claim(compare, "--compare-algorithms");
   ProblemOptions problem_options;
   problem_options.feasibility = parse_feasibility(feasibility);
   problem_options.objectives = parse_objectives(objectives);
@@ -104,10 +128,13 @@ int run(int argc, char** argv) {
   const AssemblyProblem problem(relations, problem_options);
   for (const auto& warning : problem.warnings()) std::cerr << "asm-sequence: warning: " << warning << "\n";
   const relations::PartGraph graph = relations::build_part_graph(relations);
-  options.progress = [&](std::size_t done, std::size_t available) { print_progress(done, options.trials, available); };
+  options.progress = [&](std::size_t done, std::size_t available) { print_progress("", done, options.trials, available); };
 
   const TrialsResult result = run_trials(problem, graph, options);
-  const std::string plan = plan_json(problem, graph, options, result, std::filesystem::path(input).filename().string()).dump(2) + "\n";
+  const std::string source = std::filesystem::path(input).filename().string();
+  const std::string plan = plan_json(problem, graph, options, result, source).dump(2) + "\n";
+  if (!compare.empty())
+    outputs.set(compare, comparison_json(problem, options, compare_algorithms(problem, graph, options, result), source).dump(2) + "\n");
   if (!pareto.empty()) outputs.set(pareto, pareto_csv(problem, result));
   if (!output.empty()) outputs.set(output, plan);
   outputs.commit();

@@ -179,4 +179,31 @@ std::string pareto_csv(const AssemblyProblem& problem, const TrialsResult& resul
   return out.str();
 }
 
+json comparison_json(const AssemblyProblem& problem, const TrialOptions& options,
+                     const std::vector<std::pair<Algorithm, TrialsResult>>& runs, const std::string& source) {
+  json optimised = json::array();
+  for (ObjectiveKind kind : problem.objective_kinds()) optimised.push_back(to_string(kind));
+  json rows = json::array();
+  for (const auto& [algorithm, result] : runs)
+    rows.push_back({{"name", to_string(algorithm)},
+                    {"available_rate", result.available_rate()},
+                    {"available_trials", result.available_trials()},
+                    {"trials", result.best.size()},
+                    {"population", result.population}});
+  return {{"format", kComparisonFormat},
+          {"version", kComparisonVersion},
+          {"tool_version", ASMPLAN_VERSION},
+          {"source", source},
+          {"compared", "algorithm"},
+          {"measure", "available_rate"},
+          {"trials", options.trials},
+          {"generations", options.generations},
+          {"population", options.population},
+          {"init", to_string(options.init)},
+          {"feasibility", to_string(problem.constraints().sequence_feasibility())},
+          {"optimised", std::move(optimised)},
+          {"seed", options.seed},
+          {"rows", std::move(rows)}};
+}
+
 }  // namespace asmplan::sequencing

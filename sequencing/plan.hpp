@@ -1,9 +1,10 @@
 #pragma once
-/// The outputs of asm-sequence: plan.json ("asmplan.plan", version 1) and pareto.csv, both
-/// documented in docs/formats.md.
+/// The outputs of asm-sequence: plan.json ("asmplan.plan", version 1), pareto.csv and the
+/// algorithm comparison ("asmplan.comparison", version 1), documented in docs/formats.md.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "relations/part_graph.hpp"
@@ -28,5 +29,15 @@ nlohmann::json plan_json(const AssemblyProblem& problem, const relations::PartGr
 /// pareto.csv: header `order,<objective>...` (the optimised objectives), then one line per
 /// non-dominated available order, part names joined by single spaces.
 std::string pareto_csv(const AssemblyProblem& problem, const TrialsResult& result);
+
+inline constexpr const char* kComparisonFormat = "asmplan.comparison";
+inline constexpr int kComparisonVersion = 1;
+
+/** The comparison file of `asm-sequence --compare-algorithms`: per algorithm run with `options`
+ *  otherwise unchanged (same trials, generations, population asked, init, seed, objectives), a row
+ *  `{name, available_rate, available_trials, trials, population}` (SPEC 4.3's available rate, the
+ *  population the algorithm used), rows in the order given. */
+nlohmann::json comparison_json(const AssemblyProblem& problem, const TrialOptions& options,
+                               const std::vector<std::pair<Algorithm, TrialsResult>>& runs, const std::string& source);
 
 }  // namespace asmplan::sequencing

@@ -160,6 +160,11 @@ ReportInputs read_folder(const fs::path& dir, const Folder& folder) {
   }
   if (folder.has("pareto.csv"))
     inputs.pareto = parse_pareto_csv(folder.text("pareto.csv"), folder.path("pareto.csv").string());
+  if (folder.has("comparison.json")) {
+    const json document = folder.document("comparison.json");
+    require_format(document, "asmplan.comparison", folder.path("comparison.json"));
+    inputs.comparison = parse_comparison(document, folder.path("comparison.json").string());
+  }
   if (folder.has("grasps.json")) {
     JsonFile grasps{"grasps.json", folder.document("grasps.json")};
     require_format(grasps.document, "asmplan.grasps", folder.path("grasps.json"));
@@ -182,6 +187,28 @@ int part_index(const relations::RelationSet& relations, const std::string& name)
   for (const auto& part : relations.parts)
     if (part.name == name) return part.index;
   return -1;
+}
+
+RateComparison parse_comparison(const json& document, const std::string& source) {
+  RateComparison comparison;
+  comparison.compared = document.value("compared", "");
+  if (!document.contains("rows") || !document["rows"].is_array() || document["rows"].empty())
+    throw InputError(source + ": rows: expected a non-empty array");
+  const json& rows = document["rows"];
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const std::string where = source + ": rows[" + std::to_string(r) + "]";
+    const json& row = rows[r];
+    if (!row.is_object() || !row.contains("name") || !row["name"].is_string()) throw InputError(where + ".name: expected a string");
+    const json& rate = row.value("available_rate", json());
+    if (!rate.is_number() || rate.get<double>() < 0.0 || rate.get<double>() > 1.0)
+      throw InputError(where + ".available_rate: expected a number in [0, 1]");
+    const json& trials = row.value("trials", json());
+    if (!trials.is_number_integer() || trials.get<long>() < 1) throw InputError(where + ".trials: expected a whole number >= 1");
+    comparison.names.push_back(row["name"].get<std::string>());
+    comparison.rates.push_back(rate.get<double>());
+    comparison.trials.push_back(trials.get<long>());
+  }
+  return comparison;
 }
 
 ParetoFront parse_pareto_csv(const std::string& text, const std::string& source) {

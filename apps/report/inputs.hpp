@@ -1,6 +1,6 @@
 #pragma once
 /// What the plan report reads from an output folder (issue 11): relations.json (asm-relations),
-/// plan.json and pareto.csv (asm-sequence), grasps.json (asmplan.grasps) and policy files
+/// plan.json, pareto.csv and comparison.json (asm-sequence), grasps.json (asmplan.grasps) and policy files
 /// (asmplan.policy, asm-motion) when present, and the assembly's meshes when given. Every file is
 /// optional: the page says which sections are absent. A file that is present but unreadable is bad
 /// input (InputError naming the file and field).
@@ -25,6 +25,15 @@ struct ParetoFront {
   std::vector<std::vector<double>> values;    ///< values[row][objective]
 };
 
+/// comparison.json (asmplan.comparison, asm-sequence --compare-algorithms): what was compared and
+/// per row its name, available rate (SPEC 4.3) and trials.
+struct RateComparison {
+  std::string compared;  ///< "algorithm"
+  std::vector<std::string> names;
+  std::vector<double> rates;  ///< available_rate in [0, 1]
+  std::vector<long> trials;
+};
+
 /// A JSON file the report summarises: its file name and parsed document.
 struct JsonFile {
   std::string name;
@@ -36,6 +45,7 @@ struct ReportInputs {
   std::optional<relations::RelationSet> relations;
   std::optional<nlohmann::json> plan;  ///< asmplan.plan
   std::optional<ParetoFront> pareto;
+  std::optional<RateComparison> comparison;  ///< comparison.json
   std::optional<JsonFile> grasps;      ///< asmplan.grasps
   std::optional<GraspSet> grasp_set;   ///< what the pictures draw of `grasps`
   std::vector<JsonFile> policies;      ///< every DIR/*.json whose format is asmplan.policy, by name
@@ -62,6 +72,10 @@ ReportInputs read_report_inputs(const std::filesystem::path& dir, const PendingF
 /** Parses pareto.csv text (docs/formats.md: header `order,<objective>...`, CSV quoting).
  *  @throws InputError naming `source` and the line. */
 ParetoFront parse_pareto_csv(const std::string& text, const std::string& source);
+
+/** The rows of a comparison.json document. @throws InputError naming `source` and the field
+ *  (`rows[1].available_rate`) when missing, mistyped or out of range. */
+RateComparison parse_comparison(const nlohmann::json& document, const std::string& source);
 
 /// The index of the part named `name` in `relations`, or -1.
 int part_index(const relations::RelationSet& relations, const std::string& name);

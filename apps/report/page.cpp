@@ -101,6 +101,7 @@ std::string status_section(const ReportInputs& in) {
   body += row("relations.json", in.relations.has_value(), "asm-relations");
   body += row("plan.json", in.plan.has_value(), "asm-sequence -o");
   body += row("pareto.csv", in.pareto.has_value(), "asm-sequence --pareto");
+  body += row("comparison.json", in.comparison.has_value(), "asm-sequence --compare-algorithms");
   body += row("grasps.json", in.grasps.has_value(), "asm-motion grasps");
   body += row("policy files (" + policies + ")", !in.policies.empty(), "asm-motion");
   body += row("assembly meshes" + (in.assembly ? " (" + in.assembly->source + ")" : std::string()), in.assembly.has_value(),
@@ -260,6 +261,16 @@ std::string pareto_section(const ReportInputs& in) {
   return section("pareto", "Pareto front", body + "</div>\n");
 }
 
+std::string comparison_section(const ReportInputs& in) {
+  const char* title = "Available rate per algorithm";
+  if (!in.comparison) return section("comparison", title, absent("no comparison.json (asm-sequence --compare-algorithms)"));
+  std::string body = "<p>Share of trials whose best solution is available (SPEC 4.3), each " +
+                     escape(in.comparison->compared.empty() ? std::string("row") : in.comparison->compared) +
+                     " run with the same trials, generations, initialisation and seed.</p>\n<div class=\"plots\">" +
+                     rate_bars_svg(*in.comparison) + "</div>\n";
+  return section("comparison", title, body);
+}
+
 std::string relations_sections(const ReportInputs& in) {
   if (!in.relations)
     return section("part-graph", "Part graph", absent("no relations.json (asm-relations)")) +
@@ -410,7 +421,7 @@ std::string report_html(const ReportInputs& in, const PictureSizes& sizes) {
        << kErrorHookJs << "</script>\n</head>\n<body>\n<h1>" << escape(title(in)) << "</h1>\n"
        << "<p>Written by asm-report " << ASMPLAN_VERSION << " (asmplan.report, version 1) from the files below.</p>\n"
        << status_section(in) << objectives_section(in) << steps_section(in) << pictures_sections(in, pictures)
-       << viewer_section(in) << pareto_section(in) << relations_sections(in) << motion_section(in, grasp_figures, path_figures) << findings_section(in)
+       << viewer_section(in) << pareto_section(in) << comparison_section(in) << relations_sections(in) << motion_section(in, grasp_figures, path_figures) << findings_section(in)
        << "<script type=\"application/json\" id=\"report-data\">" << report_data(in) << "</script>\n"
        << "<script>" << three_js() << "</script>\n<script>" << gltf_loader_js() << "</script>\n<script>"
        << orbit_controls_js() << "</script>\n<script>" << kViewerJs << "</script>\n</body>\n</html>\n";

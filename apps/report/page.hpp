@@ -3,7 +3,7 @@
 /// as inline SVG, the 3-D scene as base64 GLB with three.js inlined) that opens offline from any
 /// folder. Every section whose inputs are absent says so. Opened with the fragment #selftest,
 /// the page checks itself (console errors, decoded picture sizes, the 3-D view, the step
-/// slider, Pareto markers) and writes the result as JSON into <pre id="selftest-result">.
+/// slider, Pareto markers, comparison bars) and writes the result as JSON into <pre id="selftest-result">.
 #include <string>
 
 #include "apps/report/inputs.hpp"

@@ -89,6 +89,7 @@ inline constexpr const char* kViewerJs = R"JS(
     if (document.readyState !== 'complete') { window.addEventListener('load', selfTest); return; }
     const result = { errors: window.reportErrors, pictures: [], viewer: { loaded: viewer.loaded, meshes: viewer.meshes },
                      pareto: Array.from(document.querySelectorAll('svg.pareto-plot')).map(svg => svg.querySelectorAll('circle.marker').length),
+                     rates: Array.from(document.querySelectorAll('svg.rate-plot')).map(svg => svg.querySelectorAll('rect.bar').length),
                      absent: Array.from(document.querySelectorAll('.absent')).map(e => e.closest('section').id) };
     document.querySelectorAll('img.picture').forEach(img => result.pictures.push({ id: img.dataset.id,
       decoded: img.complete && img.naturalWidth > 0, width: img.naturalWidth, height: img.naturalHeight,

@@ -16,6 +16,10 @@ namespace asmplan::report {
  *  objectives, same order as front.objectives) is drawn as a ring of class `chosen`. */
 std::vector<std::string> pareto_svgs(const ParetoFront& front, const std::optional<std::vector<double>>& chosen);
 
+/** The available rate of each row of `comparison` as a bar (`<svg class="rate-plot">`, one
+ *  `<rect class="bar">` per row in file order, 0-100 % axis, the rate written above each bar). */
+std::string rate_bars_svg(const RateComparison& comparison);
+
 /** The part graph of `relations` (relations::part_graph_dot) laid out by Graphviz `dot`: nodes
  *  filled with the colour of their task label, edges coloured by contact category and labelled
  *  "category table/kinematic DoC". @throws std::runtime_error when Graphviz fails. */

@@ -52,7 +52,8 @@ struct ChainsawOutputs {
     const fs::path relations = dir / "relations.json";
     EXPECT_EQ(shell(sh(tool("asm-relations")) + " " + sh(chainsaw_assembly()) + " -o " + sh(relations) + " 2>/dev/null"), 0);
     EXPECT_EQ(shell(sh(tool("asm-sequence")) + " " + sh(relations) + " -o " + sh(dir / "plan.json") + " --pareto " +
-                    sh(dir / "pareto.csv") + " --trials 20 --generations 100 2>/dev/null"), 0);
+                    sh(dir / "pareto.csv") + " --compare-algorithms " + sh(dir / "comparison.json") +
+                    " --trials 20 --generations 100 2>/dev/null"), 0);
   }
   ~ChainsawOutputs() { fs::remove_all(dir); }
 };
@@ -70,7 +71,7 @@ class ReportCli : public asmplan::cli_testing::CliHarness {
   fs::path outputs_without(const std::string& name, const std::vector<std::string>& left_out) const {
     const fs::path dir = work(name);
     fs::create_directories(dir);
-    for (const char* file : {"relations.json", "plan.json", "pareto.csv"})
+    for (const char* file : {"relations.json", "plan.json", "pareto.csv", "comparison.json"})
       if (std::find(left_out.begin(), left_out.end(), file) == left_out.end())
         fs::copy_file(chainsaw_outputs() / file, dir / file);
     return dir;
@@ -95,6 +96,9 @@ TEST_F(ReportCli, ChainsawReportIsOneSelfContainedPage) {
   const auto front = asmplan::report::parse_pareto_csv(slurp(dir / "pareto.csv"), "pareto.csv");
   EXPECT_EQ(count(page, "<circle class=\"marker\""), front.values.size());
   EXPECT_EQ(count(page, "<svg class=\"pareto-plot\""), 1U);
+  // One bar per algorithm compared (asm-sequence --compare-algorithms: nsga3, nsga2, mopso).
+  EXPECT_EQ(count(page, "<svg class=\"rate-plot\""), 1U);
+  EXPECT_EQ(count(page, "<rect class=\"bar\""), 3U);
   // Two heat maps of 14 x 14 cells, the part graph with 14 nodes.
   EXPECT_EQ(count(page, "<svg class=\"heat-map\""), 2U);
   EXPECT_EQ(count(page, "class=\"node\""), 14U);
@@ -110,7 +114,8 @@ TEST_F(ReportCli, MissingInputsAreNamedInTheirSections) {
   fs::create_directories(empty);
   ASSERT_EQ(run(sh(empty)).exit_code, 0);
   const std::string page = slurp(empty / "report.html");
-  for (const char* note : {"no plan.json", "no pareto.csv", "no relations.json", "no grasps.json", "no asmplan.policy files"})
+  for (const char* note : {"no plan.json", "no pareto.csv", "no comparison.json", "no relations.json", "no grasps.json",
+                           "no asmplan.policy files"})
     EXPECT_THAT(page, HasSubstr(note));
   EXPECT_EQ(count(page, "<img class=\"picture\""), 0U);
 
@@ -149,6 +154,30 @@ TEST_F(ReportCli, MissingInputsAreNamedInTheirSections) {
   EXPECT_THAT(fifth, HasSubstr("P2, assembly (rrtconnect, solved, 2 beliefs) among 13 parts"));
 }
 
+TEST_F(ReportCli, ComparisonRowsAreEachAlgorithmRunWithTheSameOptions) {
+  const auto comparison = nlohmann::json::parse(slurp(chainsaw_outputs() / "comparison.json"));
+  EXPECT_EQ(comparison["format"], "asmplan.comparison");
+  EXPECT_EQ(comparison["compared"], "algorithm");
+  ASSERT_EQ(comparison["rows"].size(), 3U);
+  const auto plan = nlohmann::json::parse(slurp(chainsaw_outputs() / "plan.json"));
+  for (std::size_t r = 0; r < 3; ++r) {
+    const auto& row = comparison["rows"][r];
+    EXPECT_EQ(row["name"], std::vector<std::string>({"nsga3", "nsga2", "mopso"})[r]);
+    EXPECT_EQ(row["trials"], 20);
+    EXPECT_DOUBLE_EQ(row["available_rate"].get<double>(), row["available_trials"].get<double>() / 20.0);
+  }
+  // The run's own algorithm (nsga3) is the plan; another row is what a run of that algorithm gives
+  // (MOPSO: 80 % of these 20 trials where NSGA-III finds 100 %, so a copied row would show).
+  EXPECT_EQ(comparison["rows"][0]["available_rate"], plan["available_rate"]);
+  const fs::path mopso = work("mopso.json");
+  ASSERT_EQ(shell(sh(tool("asm-sequence")) + " " + sh(chainsaw_outputs() / "relations.json") + " -o " + sh(mopso) +
+                  " --algorithm mopso --trials 20 --generations 100 2>/dev/null"), 0);
+  const auto mopso_plan = nlohmann::json::parse(slurp(mopso));
+  EXPECT_EQ(comparison["rows"][2]["available_rate"], mopso_plan["available_rate"]);
+  EXPECT_EQ(comparison["rows"][2]["population"], mopso_plan["population"]);
+  EXPECT_NE(comparison["rows"][2]["available_rate"], comparison["rows"][0]["available_rate"]);
+}
+
 TEST_F(ReportCli, AsmPlanWritesThePageAsmReportMakesOfItsFolder) {
   const fs::path step = fs::path(ASMPLAN_BINARY_DIR) / "datasets/step/plate_bolts/plate_bolts.step";
   const std::string quick = " --planner rrtconnect --max-context 2 --placements 1 --iterations 60 --trials 4 --generations 20";
@@ -176,6 +205,9 @@ TEST_F(ReportCli, BadInputIsOneLineExitTwoAndNoPage) {
   input("bad/pareto.csv", "order,difficulty\nP1 P2,abc\n");
   expect_bad_input(sh(dir), "pareto.csv:2: \"abc\" is not a number");
   fs::remove(dir / "pareto.csv");
+  input("bad/comparison.json", R"({"format": "asmplan.comparison", "rows": [{"name": "nsga3", "available_rate": 1.5, "trials": 4}]})");
+  expect_bad_input(sh(dir), "comparison.json: rows[0].available_rate: expected a number in [0, 1]");
+  fs::remove(dir / "comparison.json");
   input("bad/grasps.json", R"({"format": "asmplan.grasps", "contexts": [{"name": "pick"}],
     "parts": [{"name": "P1", "grasps": [{"contact": [0, 0, 0], "feasibility": [{}]}]}]})");
   expect_bad_input(sh(dir), "grasps.json.parts[0].grasps[0].feasibility[0].feasible: missing");
@@ -242,7 +274,11 @@ TEST_F(ReportCli, BrowserLoadsEveryPictureThe3dViewAndTheSlider) {
   const auto front = asmplan::report::parse_pareto_csv(slurp(dir / "pareto.csv"), "pareto.csv");
   ASSERT_EQ(self["pareto"].size(), 1U);
   EXPECT_EQ(self["pareto"][0], front.values.size());
+  const auto comparison = nlohmann::json::parse(slurp(dir / "comparison.json"));
+  ASSERT_EQ(self["rates"].size(), 1U);
+  EXPECT_EQ(self["rates"][0], comparison["rows"].size());
   EXPECT_THAT(self["absent"].dump(), Not(HasSubstr("viewer-section")));
+  EXPECT_THAT(self["absent"].dump(), Not(HasSubstr("comparison")));
 }
 
 TEST_F(ReportCli, BrowserScreenshotHasTheWindowSize) {

@@ -337,6 +337,24 @@ TEST(ReportPlots, ParetoMarkersPerRowAndPairwiseProjections) {
   EXPECT_THROW(parse_pareto_csv("order,d\nx,1,2\n", "p.csv"), asmplan::InputError);
 }
 
+TEST(ReportPlots, RateBarsOnePerRowHeightByRate) {
+  RateComparison comparison;
+  comparison.compared = "algorithm";
+  comparison.names = {"nsga3", "mopso"};
+  comparison.rates = {1.0, 0.25};
+  comparison.trials = {20, 20};
+  const std::string svg = rate_bars_svg(comparison);
+  std::size_t bars = 0;
+  for (std::size_t at = svg.find("<rect class=\"bar\""); at != std::string::npos; at = svg.find("<rect class=\"bar\"", at + 1)) ++bars;
+  EXPECT_EQ(bars, 2U);
+  // The 260-unit axis: 100 % fills it from y = 10, 25 % is 65 units high from y = 10 + 195.
+  EXPECT_THAT(svg, ::testing::HasSubstr("y=\"10\" width=\"44\" height=\"260\""));
+  EXPECT_THAT(svg, ::testing::HasSubstr("y=\"205\" width=\"44\" height=\"65\""));
+  EXPECT_THAT(svg, ::testing::HasSubstr("<title>mopso: 25 % of 20 trials</title>"));
+  EXPECT_THROW((void)parse_comparison(nlohmann::json::parse(R"({"rows": [{"name": "a", "available_rate": 0.5}]})"), "c.json"),
+               InputError);
+}
+
 TEST(ReportPlots, PartGraphAndHeatMap) {
   const TwoBoxes t;
   const std::string graph = part_graph_svg(t.relations);
