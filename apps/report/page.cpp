@@ -297,6 +297,12 @@ std::string motion_file_row(const JsonFile& file) {
          cell(file.document.value("version", json())) + "</td><td>" + escape(fields) + "</td></tr>\n";
 }
 
+/// Whether a policy is drawn over the parts: its poses must be in the product's frame, which the
+/// assembly task's world is (motion/tasks.hpp); pick and transport would plan in the cell.
+bool drawn_over_parts(const ReportInputs& in, const ToolPaths& paths) {
+  return in.assembly && in.relations && paths.task == "assembly";
+}
+
 std::string motion_section(const ReportInputs& in, const std::vector<Picture>& grasp_figures,
                            const std::vector<Picture>& path_figures) {
   std::string body;
@@ -310,23 +316,27 @@ std::string motion_section(const ReportInputs& in, const std::vector<Picture>& g
     body += "</div>\n";
   }
   if (in.policies.empty()) body += absent("tool paths: no asmplan.policy files (asm-motion)");
-  else if (!path_figures.empty()) {
+  if (!path_figures.empty()) {
     body += "<p class=\"legend\"><span><i style=\"background:#000\"></i>explored (the part's centroid under every "
             "belief's mean pose, edge to its parent)</span><span><i style=\"background:#d62728\"></i>chosen (the main "
             "branch's mean path)</span> Over the parts present when it was planned, seen from the pictures' direction; "
             "paths behind a part drawn faded; the start ringed green.</p>\n<div class=\"steps\">\n";
     for (const auto& p : path_figures) body += figure(p);
     body += "</div>\n";
-  } else {
-    body += absent("tool paths over the parts: no assembly meshes (asm-report --input ASSEMBLY); drawn alone");
+  }
+  std::string alone;
+  for (const auto& paths : in.tool_paths)
+    if (!drawn_over_parts(in, paths))
+      alone += "<figure>" + tool_paths_svg(paths) + "<figcaption>" + escape(paths.part) + ", " + escape(paths.task) + " (" +
+               escape(paths.planner) + ", " + (paths.solved ? "solved" : "not solved") + ", " +
+               std::to_string(paths.beliefs.size()) + " beliefs)</figcaption></figure>\n";
+  if (!alone.empty()) {
+    body += absent(in.assembly ? "tool paths over the parts: only for assembly tasks (their poses are in the product's frame)"
+                               : "tool paths over the parts: no assembly meshes (asm-report --input ASSEMBLY); drawn alone");
     body += "<p class=\"legend\"><span><i style=\"background:#000\"></i>explored (every belief's mean, edge to its "
             "parent)</span><span><i style=\"background:#d62728\"></i>chosen (the main branch's mean path)</span> "
-            "World frame, mm, seen from the pictures' direction; the start ringed green.</p>\n<div class=\"plots\">\n";
-    for (const auto& paths : in.tool_paths)
-      body += "<figure>" + tool_paths_svg(paths) + "<figcaption>" + escape(paths.part) + ", " + escape(paths.task) + " (" +
-              escape(paths.planner) + ", " + (paths.solved ? "solved" : "not solved") + ", " +
-              std::to_string(paths.beliefs.size()) + " beliefs)</figcaption></figure>\n";
-    body += "</div>\n";
+            "Pose translations, mm, seen from the pictures' direction; the start ringed green.</p>\n<div class=\"plots\">\n" +
+            alone + "</div>\n";
   }
   if (in.grasps || !in.policies.empty()) {
     body += "<table><tr><th>file</th><th>format</th><th>version</th><th>lists</th></tr>\n";
@@ -411,8 +421,8 @@ std::string report_html(const ReportInputs& in, const PictureSizes& sizes) {
   const std::vector<Picture> grasp_figures =
       scene && in.grasp_set ? grasp_pictures(*in.assembly, *in.relations, *in.grasp_set) : std::vector<Picture>{};
   std::vector<Picture> path_figures;
-  if (scene)
-    for (const auto& paths : in.tool_paths)
+  for (const auto& paths : in.tool_paths)
+    if (drawn_over_parts(in, paths))
       path_figures.push_back(tool_paths_picture(*in.assembly, *in.relations, paths, sizes.step_width, sizes.step_height));
   std::ostringstream page;
   page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"

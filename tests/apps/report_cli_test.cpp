@@ -152,6 +152,15 @@ TEST_F(ReportCli, MissingInputsAreNamedInTheirSections) {
   EXPECT_EQ(count(fifth, "<svg class=\"tool-paths\""), 0U);
   EXPECT_EQ(count(fifth, "data-id=\"tool-paths-policy_P2\""), 1U);
   EXPECT_THAT(fifth, HasSubstr("P2, assembly (rrtconnect, solved, 2 beliefs) among 13 parts"));
+  // A task planned in the cell (not the product's frame) is drawn alone, and the page says why.
+  input("no_plan/policy_P3.json", R"({"format": "asmplan.policy", "part": "P3", "task": "pick", "planner": "rrt",
+    "solved": false, "beliefs": [{"id": 0, "parent": -1, "mean": {"translation": [0, 0, 0], "quaternion": [1, 0, 0, 0]}}],
+    "mean_path": []})");
+  ASSERT_EQ(run(sh(no_plan) + " --input " + sh(chainsaw_assembly())).exit_code, 0);
+  const std::string sixth = slurp(no_plan / "report.html");
+  EXPECT_EQ(count(sixth, "<svg class=\"tool-paths\""), 1U);
+  EXPECT_EQ(count(sixth, "data-id=\"tool-paths-"), 1U);
+  EXPECT_THAT(sixth, HasSubstr("only for assembly tasks"));
 }
 
 TEST_F(ReportCli, ComparisonRowsAreEachAlgorithmRunWithTheSameOptions) {
