@@ -101,6 +101,7 @@ std::string status_section(const ReportInputs& in) {
   body += row("relations.json", in.relations.has_value(), "asm-relations");
   body += row("plan.json", in.plan.has_value(), "asm-sequence -o");
   body += row("pareto.csv", in.pareto.has_value(), "asm-sequence --pareto");
+  body += row("comparison.json", in.comparison.has_value(), "asm-sequence --compare-algorithms");
   body += row("grasps.json", in.grasps.has_value(), "asm-motion grasps");
   body += row("policy files (" + policies + ")", !in.policies.empty(), "asm-motion");
   body += row("assembly meshes" + (in.assembly ? " (" + in.assembly->source + ")" : std::string()), in.assembly.has_value(),
@@ -260,6 +261,16 @@ std::string pareto_section(const ReportInputs& in) {
   return section("pareto", "Pareto front", body + "</div>\n");
 }
 
+std::string comparison_section(const ReportInputs& in) {
+  const char* title = "Available rate per algorithm";
+  if (!in.comparison) return section("comparison", title, absent("no comparison.json (asm-sequence --compare-algorithms)"));
+  std::string body = "<p>Share of trials whose best solution is available (SPEC 4.3), each " +
+                     escape(in.comparison->compared.empty() ? std::string("row") : in.comparison->compared) +
+                     " run with the same trials, generations, initialisation and seed.</p>\n<div class=\"plots\">" +
+                     rate_bars_svg(*in.comparison) + "</div>\n";
+  return section("comparison", title, body);
+}
+
 std::string relations_sections(const ReportInputs& in) {
   if (!in.relations)
     return section("part-graph", "Part graph", absent("no relations.json (asm-relations)")) +
@@ -286,6 +297,12 @@ std::string motion_file_row(const JsonFile& file) {
          cell(file.document.value("version", json())) + "</td><td>" + escape(fields) + "</td></tr>\n";
 }
 
+/// Whether a policy is drawn over the parts: its poses must be in the product's frame, which the
+/// assembly task's world is (motion/tasks.hpp); pick and transport would plan in the cell.
+bool drawn_over_parts(const ReportInputs& in, const ToolPaths& paths) {
+  return in.assembly && in.relations && paths.task == "assembly";
+}
+
 std::string motion_section(const ReportInputs& in, const std::vector<Picture>& grasp_figures,
                            const std::vector<Picture>& path_figures) {
   std::string body;
@@ -299,23 +316,27 @@ std::string motion_section(const ReportInputs& in, const std::vector<Picture>& g
     body += "</div>\n";
   }
   if (in.policies.empty()) body += absent("tool paths: no asmplan.policy files (asm-motion)");
-  else if (!path_figures.empty()) {
+  if (!path_figures.empty()) {
     body += "<p class=\"legend\"><span><i style=\"background:#000\"></i>explored (the part's centroid under every "
             "belief's mean pose, edge to its parent)</span><span><i style=\"background:#d62728\"></i>chosen (the main "
             "branch's mean path)</span> Over the parts present when it was planned, seen from the pictures' direction; "
             "paths behind a part drawn faded; the start ringed green.</p>\n<div class=\"steps\">\n";
     for (const auto& p : path_figures) body += figure(p);
     body += "</div>\n";
-  } else {
-    body += absent("tool paths over the parts: no assembly meshes (asm-report --input ASSEMBLY); drawn alone");
+  }
+  std::string alone;
+  for (const auto& paths : in.tool_paths)
+    if (!drawn_over_parts(in, paths))
+      alone += "<figure>" + tool_paths_svg(paths) + "<figcaption>" + escape(paths.part) + ", " + escape(paths.task) + " (" +
+               escape(paths.planner) + ", " + (paths.solved ? "solved" : "not solved") + ", " +
+               std::to_string(paths.beliefs.size()) + " beliefs)</figcaption></figure>\n";
+  if (!alone.empty()) {
+    body += absent(in.assembly ? "tool paths over the parts: only for assembly tasks (their poses are in the product's frame)"
+                               : "tool paths over the parts: no assembly meshes (asm-report --input ASSEMBLY); drawn alone");
     body += "<p class=\"legend\"><span><i style=\"background:#000\"></i>explored (every belief's mean, edge to its "
             "parent)</span><span><i style=\"background:#d62728\"></i>chosen (the main branch's mean path)</span> "
-            "World frame, mm, seen from the pictures' direction; the start ringed green.</p>\n<div class=\"plots\">\n";
-    for (const auto& paths : in.tool_paths)
-      body += "<figure>" + tool_paths_svg(paths) + "<figcaption>" + escape(paths.part) + ", " + escape(paths.task) + " (" +
-              escape(paths.planner) + ", " + (paths.solved ? "solved" : "not solved") + ", " +
-              std::to_string(paths.beliefs.size()) + " beliefs)</figcaption></figure>\n";
-    body += "</div>\n";
+            "Pose translations, mm, seen from the pictures' direction; the start ringed green.</p>\n<div class=\"plots\">\n" +
+            alone + "</div>\n";
   }
   if (in.grasps || !in.policies.empty()) {
     body += "<table><tr><th>file</th><th>format</th><th>version</th><th>lists</th></tr>\n";
@@ -400,8 +421,8 @@ std::string report_html(const ReportInputs& in, const PictureSizes& sizes) {
   const std::vector<Picture> grasp_figures =
       scene && in.grasp_set ? grasp_pictures(*in.assembly, *in.relations, *in.grasp_set) : std::vector<Picture>{};
   std::vector<Picture> path_figures;
-  if (scene)
-    for (const auto& paths : in.tool_paths)
+  for (const auto& paths : in.tool_paths)
+    if (drawn_over_parts(in, paths))
       path_figures.push_back(tool_paths_picture(*in.assembly, *in.relations, paths, sizes.step_width, sizes.step_height));
   std::ostringstream page;
   page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -410,7 +431,7 @@ std::string report_html(const ReportInputs& in, const PictureSizes& sizes) {
        << kErrorHookJs << "</script>\n</head>\n<body>\n<h1>" << escape(title(in)) << "</h1>\n"
        << "<p>Written by asm-report " << ASMPLAN_VERSION << " (asmplan.report, version 1) from the files below.</p>\n"
        << status_section(in) << objectives_section(in) << steps_section(in) << pictures_sections(in, pictures)
-       << viewer_section(in) << pareto_section(in) << relations_sections(in) << motion_section(in, grasp_figures, path_figures) << findings_section(in)
+       << viewer_section(in) << pareto_section(in) << comparison_section(in) << relations_sections(in) << motion_section(in, grasp_figures, path_figures) << findings_section(in)
        << "<script type=\"application/json\" id=\"report-data\">" << report_data(in) << "</script>\n"
        << "<script>" << three_js() << "</script>\n<script>" << gltf_loader_js() << "</script>\n<script>"
        << orbit_controls_js() << "</script>\n<script>" << kViewerJs << "</script>\n</body>\n</html>\n";
