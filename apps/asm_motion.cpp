@@ -6,9 +6,11 @@
 
 #include "apps/cli.hpp"
 #include "apps/motion_commands.hpp"
+#include "parallel/jobs.hpp"
 
 int main(int argc, char** argv) {
   using namespace asmplan;
+  const parallel::Session session(argc, argv);  // `data` distributes its plans under mpirun
   return cli::run("asm-motion", [&] {
     CLI::App app{"asm-motion: grasps, placements and contact motions of a product in its work cell (SPEC 5)"};
     app.require_subcommand(1);

@@ -14,6 +14,7 @@
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
 #include "motion/algorithm2.hpp"
+#include "parallel/jobs.hpp"
 #include "relations/analyze.hpp"
 #include "relations/part_graph.hpp"
 #include "relations/relations_io.hpp"
@@ -50,7 +51,8 @@ int run_plan(PlanRun& o) {
 
   const geometry::Assembly assembly = geometry::load_assembly(o.input, geometry::LoadOptions{o.unit, {}});
   relations::RelationSet relations = relations::analyze(assembly, {});
-  std::cerr << "asm-plan: relations: " << relations.contacts.size() << " ordered contacts\n";
+  const bool root = parallel::is_root();  // under mpirun every rank computes, the root reports and writes
+  if (root) std::cerr << "asm-plan: relations: " << relations.contacts.size() << " ordered contacts\n";
   const motion::Cell cell = o.cell.empty() ? motion::default_cell(assembly) : motion::read_cell(o.cell, assembly);
   o.motion.progress = [](std::size_t done, std::size_t total, double seconds) {
     if (done % std::max<std::size_t>(1, total / 20) != 0 && done != total) return;
@@ -58,16 +60,19 @@ int run_plan(PlanRun& o) {
                  seconds / static_cast<double>(done) * static_cast<double>(total - done));
   };
   motion::Algorithm2Result motion = motion::run_algorithm2(assembly, relations, cell, o.motion);
-  for (const std::string& warning : motion.warnings) std::cerr << "asm-plan: warning: " << warning << "\n";
+  for (const std::string& warning : motion.warnings)
+    if (root) std::cerr << "asm-plan: warning: " << warning << "\n";
   relations.motion = std::move(motion.motion);
 
   const sequencing::AssemblyProblem problem(
       relations, {sequencing::Feasibility::strict,
                   {sequencing::ObjectiveKind::difficulty, sequencing::ObjectiveKind::efficiency,
                    sequencing::ObjectiveKind::uncertainty}});
-  for (const auto& warning : problem.warnings()) std::cerr << "asm-plan: warning: " << warning << "\n";
+  for (const auto& warning : problem.warnings())
+    if (root) std::cerr << "asm-plan: warning: " << warning << "\n";
   const relations::PartGraph graph = relations::build_part_graph(relations);
   const sequencing::TrialsResult result = sequencing::run_trials(problem, graph, o.trials);
+  if (!root) return 0;
   const std::string source = std::filesystem::path(o.input).filename().string();
   outputs.set(dir / "relations.json", relations::to_json(relations).dump(1) + "\n");
   outputs.set(dir / "plan.json", sequencing::plan_json(problem, graph, o.trials, result, source).dump(2) + "\n");
@@ -83,6 +88,7 @@ int run_plan(PlanRun& o) {
 
 int main(int argc, char** argv) {
   using namespace asmplan;
+  const parallel::Session session(argc, argv);  // motion plans and trials are distributed under mpirun
   return cli::run("asm-plan", [&] {
     CLI::App app{"asm-plan: relations, motion (Algorithm 2) and the optimised order of a product in one run"};
     cli::PlanRun o;

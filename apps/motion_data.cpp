@@ -16,6 +16,8 @@
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
 #include "motion/algorithm2.hpp"
+#include "parallel/checkpoint.hpp"
+#include "parallel/jobs.hpp"
 #include "relations/relations_io.hpp"
 
 namespace asmplan::cli {
@@ -23,7 +25,7 @@ namespace asmplan::cli {
 namespace {
 
 struct DataOptions {
-  std::string input, relations, cell, output, policies;
+  std::string input, relations, cell, output, policies, checkpoint;
   std::optional<std::string> unit;
   motion::Algorithm2Options algorithm;
   std::size_t threads = 0;
@@ -56,6 +58,29 @@ std::string policy_file_name(const geometry::Assembly& assembly, const motion::P
   return assembly.parts[static_cast<std::size_t>(p.part)].name + "_" + relations::mask_to_hex(with, assembly.parts.size()) + ".json";
 }
 
+/// The inputs and options a plan's result depends on (not --threads, not the outputs).
+std::uint64_t run_key(const DataOptions& o) {
+  const motion::Algorithm2Options& a = o.algorithm;
+  parallel::RunKey key;
+  key.file(o.input, "input").file(o.relations, "--relations");
+  if (!o.cell.empty()) key.file(o.cell, "--cell");
+  char time_limit[32];
+  std::snprintf(time_limit, sizeof time_limit, "%.17g", a.time_limit);
+  char gamma[32];
+  std::snprintf(gamma, sizeof gamma, "%.17g", a.gamma);
+  return key.option("unit", o.unit.value_or(""))
+      .option("planner", a.planner)
+      .option("placements", std::to_string(a.placements))
+      .option("max-context", std::to_string(a.max_context))
+      .option("time-limit", time_limit)
+      .option("iterations", std::to_string(a.iterations))
+      .option("particles", std::to_string(a.particles))
+      .option("gamma", gamma)
+      .option("seed", std::to_string(a.seed))
+      .option("policies", o.policies.empty() ? "no" : "yes")
+      .value();
+}
+
 int run_data(const DataOptions& o) {
   motion::check_options(o.algorithm);
   cli::OutputSet outputs({o.input});
@@ -63,6 +88,7 @@ int run_data(const DataOptions& o) {
   if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
   outputs.claim(o.output, "-o");
   if (!o.policies.empty()) outputs.claim_directory(o.policies, "--policies");
+  if (!o.checkpoint.empty()) outputs.add_inputs({o.checkpoint}, "--checkpoint");
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
 
@@ -76,7 +102,18 @@ int run_data(const DataOptions& o) {
   options.input = std::filesystem::path(o.input).filename().string();
   const motion::Cell cell = o.cell.empty() ? motion::default_cell(assembly) : motion::read_cell(o.cell, assembly);
 
-  motion::Algorithm2Result result = motion::run_algorithm2(assembly, relations, cell, options);
+  std::unique_ptr<parallel::Checkpoint> record;
+  parallel::on_root([&] {
+    if (o.checkpoint.empty()) return;
+    const std::size_t plans = motion::algorithm2_plan_count(assembly, relations, options);
+    record = std::make_unique<parallel::Checkpoint>(o.checkpoint, "asm-motion data", run_key(o), plans);
+    if (record->recorded() > 0)
+      std::fprintf(stderr, "asm-motion: %s: resuming, %zu of %zu plans done\n", o.checkpoint.c_str(), record->recorded(), plans);
+  });
+
+  motion::Algorithm2Result result =
+      motion::run_algorithm2(assembly, relations, cell, options, record ? record->records() : parallel::Records{});
+  if (!parallel::is_root()) return 0;  // the root writes the outputs
   for (const std::string& warning : result.warnings) std::cerr << "asm-motion: warning: " << warning << "\n";
   relations.motion = std::move(result.motion);
   for (const motion::PlannedSubassembly& p : result.plans) {
@@ -119,6 +156,7 @@ Subcommand add_data_command(CLI::App& parent) {
   app->add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
   app->add_option("--policies", o->policies, "folder for every plan's asmplan.policy file, PART_WITHMASK.json");
   app->add_option("-o,--output", o->output, "relations.json to write (a copy with the motion section)")->required();
+  app->add_option("--checkpoint", o->checkpoint, "file recording finished plans; a run started again with it resumes");
   return {app, [o] { return run_data(*o); }};
 }
 

@@ -7,6 +7,6 @@ if(ASMPLAN_MOTION_SOURCES)
   add_library(asmplan_motion STATIC ${ASMPLAN_MOTION_SOURCES})
   target_include_directories(asmplan_motion PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(asmplan_motion
-    PUBLIC asmplan_relations_model asmplan_geometry Eigen3::Eigen
+    PUBLIC asmplan_relations_model asmplan_geometry asmplan_parallel Eigen3::Eigen
     PRIVATE asmplan_warnings asmplan_relations embree NLopt::nlopt urdfdom::urdfdom_model nlohmann_json::nlohmann_json TBB::tbb)
 endif()

@@ -1,11 +1,8 @@
 #include "motion/algorithm2.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <chrono>
 #include <map>
-#include <mutex>
 
 #include "geometry/errors.hpp"
 #include "motion/planners/planner.hpp"
@@ -13,6 +10,7 @@
 #include "motion/product_grasps.hpp"
 #include "motion/tasks.hpp"
 #include "motion/uncertainty.hpp"
+#include "parallel/bytes.hpp"
 
 namespace asmplan::motion {
 
@@ -121,6 +119,52 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
   return out;
 }
 
+/// A plan's outcome as the bytes parallel::distribute moves and a checkpoint keeps.
+std::string encode_plan(const PlannedSubassembly& p) {
+  parallel::ByteWriter out;
+  out.i64(p.part);
+  out.ints(p.with);
+  out.u64(p.solved ? 1 : 0);
+  out.f64(p.us);
+  out.text(p.policy);
+  return std::move(out).bytes();
+}
+
+PlannedSubassembly decode_plan(const std::string& bytes) {
+  parallel::ByteReader in(bytes);
+  PlannedSubassembly p;
+  p.part = static_cast<int>(in.i64());
+  p.with = in.ints<int>();
+  p.solved = in.u64() != 0;
+  p.us = in.f64();
+  p.policy = in.text();
+  return p;
+}
+
+/// A plan's expected cost: the triangles its collision checks meet (the moving part and those present).
+double expected_cost(const geometry::Assembly& assembly, const std::vector<int>& context, const Job& job) {
+  double triangles = static_cast<double>(assembly.parts[static_cast<std::size_t>(job.part)].mesh.triangles.size());
+  for (std::size_t j = 0; j < context.size(); ++j)
+    if ((job.subset >> j) & 1U) triangles += static_cast<double>(assembly.parts[static_cast<std::size_t>(context[j])].mesh.triangles.size());
+  return triangles;
+}
+
+/// Every part's context and the (part, subset) jobs over them, in (part, subset) order.
+std::vector<Job> context_jobs(const geometry::Assembly& assembly, const relations::RelationSet& relations,
+                              const Algorithm2Options& options, Algorithm2Result& result) {
+  std::vector<Job> jobs;
+  for (int k = 0; k < static_cast<int>(assembly.parts.size()); ++k) {
+    bool cut = false;
+    result.contexts.push_back(motion_context(assembly, relations, k, removal_direction(relations, k, {}), options, cut));
+    if (cut)
+      result.warnings.push_back("part '" + assembly.parts[static_cast<std::size_t>(k)].name + "': context cut to the " +
+                                std::to_string(options.max_context) + " nearest parts (--max-context)");
+    const std::uint64_t subsets = std::uint64_t{1} << result.contexts.back().size();
+    for (std::uint64_t s = 0; s < subsets; ++s) jobs.push_back({k, s});
+  }
+  return jobs;
+}
+
 /// The motion section from the plans (grouped by part, (part, subset) order) and grasp classes.
 relations::MotionData motion_data(std::size_t n, const std::vector<std::vector<int>>& contexts,
                                   const std::vector<PlannedSubassembly>& plans,
@@ -215,20 +259,17 @@ std::vector<int> motion_context(const geometry::Assembly& assembly, const relati
   return out;
 }
 
+std::size_t algorithm2_plan_count(const geometry::Assembly& assembly, const relations::RelationSet& relations,
+                                  const Algorithm2Options& options) {
+  Algorithm2Result ignored;
+  return context_jobs(assembly, relations, options, ignored).size();
+}
+
 Algorithm2Result run_algorithm2(const geometry::Assembly& assembly, const relations::RelationSet& relations,
-                                const Cell& cell, const Algorithm2Options& options) {
+                                const Cell& cell, const Algorithm2Options& options, const parallel::Records& records) {
   const std::size_t n = assembly.parts.size();
   Algorithm2Result result;
-  std::vector<Job> jobs;
-  for (int k = 0; k < static_cast<int>(n); ++k) {
-    bool cut = false;
-    result.contexts.push_back(motion_context(assembly, relations, k, removal_direction(relations, k, {}), options, cut));
-    if (cut)
-      result.warnings.push_back("part '" + assembly.parts[static_cast<std::size_t>(k)].name + "': context cut to the " +
-                                std::to_string(options.max_context) + " nearest parts (--max-context)");
-    const std::uint64_t subsets = std::uint64_t{1} << result.contexts.back().size();
-    for (std::uint64_t s = 0; s < subsets; ++s) jobs.push_back({k, s});
-  }
+  const std::vector<Job> jobs = context_jobs(assembly, relations, options, result);
 
   std::vector<std::size_t> all(n);
   for (std::size_t i = 0; i < n; ++i) all[i] = i;
@@ -241,17 +282,21 @@ Algorithm2Result run_algorithm2(const geometry::Assembly& assembly, const relati
       result.warnings.push_back("part '" + assembly.parts[k].name + "': no grasp usable at any placement");
 
   const auto start = std::chrono::steady_clock::now();
-  result.plans.resize(jobs.size());
-  std::mutex progress_mutex;
   std::size_t done = 0;
-  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
-    const Job& job = jobs[j];
-    result.plans[j] = plan_one(assembly, relations, result.contexts[static_cast<std::size_t>(job.part)], job, options);
-    if (options.progress) {
-      const std::lock_guard lock(progress_mutex);
-      options.progress(++done, jobs.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-  });
+  for (const auto& known : records.known) done += known ? 1 : 0;
+  const parallel::Records tracked{records.known, [&](std::size_t j, const std::string& plan) {
+                                    if (records.on_result) records.on_result(j, plan);
+                                    if (options.progress)
+                                      options.progress(++done, jobs.size(),
+                                                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                                  }};
+  parallel::Jobs plans;
+  plans.count = jobs.size();
+  for (const Job& job : jobs) plans.cost.push_back(expected_cost(assembly, result.contexts[static_cast<std::size_t>(job.part)], job));
+  plans.run = [&](std::size_t j) {
+    return encode_plan(plan_one(assembly, relations, result.contexts[static_cast<std::size_t>(jobs[j].part)], jobs[j], options));
+  };
+  for (const std::string& plan : parallel::distribute(plans, tracked)) result.plans.push_back(decode_plan(plan));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.motion = motion_data(n, result.contexts, result.plans, grasps);
   return result;

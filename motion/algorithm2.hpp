@@ -16,6 +16,7 @@
 
 #include "geometry/assembly.hpp"
 #include "motion/cell.hpp"
+#include "parallel/jobs.hpp"
 #include "relations/relation_set.hpp"
 
 namespace asmplan::motion {
@@ -84,9 +85,16 @@ Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int p
  * every part outside its blockers (the context parts it was not planned with and the parts its
  * grasp hits). pick and transport are not planned (motion/tasks.hpp builds the assembly task
  * only) and score 1, the US of a contact-free motion (SPEC 5.7).
+ * The plans are parallel::distribute jobs (issue 13): over the ranks of an MPI run, the most
+ * expensive (most triangles present) first; `records` holds plans already done (a checkpoint,
+ * indexed in (part, subset) order) and a hook for each new one. Collective under MPI.
  * @pre relations describe `assembly` (same parts, same order).
  */
 Algorithm2Result run_algorithm2(const geometry::Assembly& assembly, const relations::RelationSet& relations,
-                                const Cell& cell, const Algorithm2Options& options);
+                                const Cell& cell, const Algorithm2Options& options, const parallel::Records& records = {});
+
+/// The number of plans run_algorithm2 makes (the job count of its checkpoint).
+std::size_t algorithm2_plan_count(const geometry::Assembly& assembly, const relations::RelationSet& relations,
+                                  const Algorithm2Options& options);
 
 }  // namespace asmplan::motion
