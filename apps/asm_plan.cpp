@@ -3,6 +3,7 @@
 // eq. 1-3 (SPEC 4), written as DIR/relations.json, DIR/plan.json and DIR/pareto.csv.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -40,6 +41,7 @@ void validate(const PlanRun& o) {
 }
 
 int run_plan(PlanRun& o) {
+  const auto started = std::chrono::steady_clock::now();
   validate(o);
   const std::filesystem::path dir(o.output);
   cli::OutputSet outputs({o.input});
@@ -80,6 +82,10 @@ int run_plan(PlanRun& o) {
   outputs.commit();
   std::printf("%s: %zu parts, %zu motion plans in %.1f s, %.1f %% of %zu trials available\n", source.c_str(),
               assembly.parts.size(), motion.plans.size(), motion.seconds, 100.0 * result.available_rate(), o.trials.trials);
+  // The split a cluster run scales by (docs/performance.md: Beyond one machine).
+  std::fprintf(stderr, "asm-plan: %d ranks: %.2f s in distributed jobs (motion plans, trials), %.2f s in all\n", parallel::ranks(),
+               parallel::distributed_seconds(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return 0;
 }
 

@@ -2,12 +2,33 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <mutex>
 #include <stdexcept>
 
 #include "parallel/jobs_detail.hpp"
 
+namespace asmplan::parallel {
+
+namespace {
+std::atomic<double> distributed{0.0};
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+double distributed_seconds() { return distributed.load(); }
+
+}  // namespace asmplan::parallel
+
 namespace asmplan::parallel::detail {
+
+DistributedClock::DistributedClock() : start_(now()) {}
+DistributedClock::~DistributedClock() {
+  const double spent = now() - start_;
+  double seen = distributed.load();
+  while (!distributed.compare_exchange_weak(seen, seen + spent)) {
+  }
+}
 
 std::vector<std::size_t> pending_in_handout_order(const Jobs& jobs, const Records& records) {
   std::vector<std::size_t> pending;
@@ -51,6 +72,7 @@ std::vector<std::string> finish_results(std::vector<std::optional<std::string>> 
 }
 
 std::vector<std::string> distribute_here(const Jobs& jobs, const Records& records) {
+  const DistributedClock clock;
   std::vector<std::optional<std::string>> results = start_results(jobs, records);
   run_on_threads(jobs, pending_in_handout_order(jobs, records), [&](std::size_t i, std::string result) {
     if (records.on_result) records.on_result(i, result);

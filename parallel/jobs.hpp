@@ -57,6 +57,10 @@ struct Jobs {
  */
 std::vector<std::string> distribute(const Jobs& jobs, const Records& records = {});
 
+/// Wall-clock seconds this process spent in distribute() so far: the distributable part of a run,
+/// against which the serial rest (reading, merging, writing) is measured (docs/performance.md).
+double distributed_seconds();
+
 /// Runs `f` on the root only (reading a checkpoint, a file only the root may touch): an
 /// InputError it throws is thrown on every rank with the same message, any other failure as a
 /// std::runtime_error, so all ranks leave together. Collective.

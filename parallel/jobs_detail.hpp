@@ -16,6 +16,18 @@ std::vector<std::size_t> pending_in_handout_order(const Jobs& jobs, const Record
 void run_on_threads(const Jobs& jobs, const std::vector<std::size_t>& indices,
                     const std::function<void(std::size_t, std::string)>& sink);
 
+/// Adds its lifetime to distributed_seconds(): one at the start of each distribute().
+class DistributedClock {
+ public:
+  DistributedClock();
+  ~DistributedClock();
+  DistributedClock(const DistributedClock&) = delete;
+  DistributedClock& operator=(const DistributedClock&) = delete;
+
+ private:
+  double start_;
+};
+
 /// distribute() on this process alone (one rank, or a build without MPI).
 std::vector<std::string> distribute_here(const Jobs& jobs, const Records& records);
 

@@ -225,6 +225,7 @@ int ranks() {
 
 std::vector<std::string> distribute(const Jobs& jobs, const Records& records) {
   if (ranks() == 1) return detail::distribute_here(jobs, records);
+  const detail::DistributedClock clock;
   std::string all;
   if (is_root()) {
     ByteWriter out;

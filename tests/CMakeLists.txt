@@ -17,6 +17,7 @@ endfunction()
 
 asmplan_module_tests(geometry asmplan_geometry asmplan_datasets nlohmann_json::nlohmann_json TBB::tbb)
 asmplan_module_tests(relations asmplan_relations asmplan_geometry asmplan_datasets nlohmann_json::nlohmann_json TBB::tbb)
+asmplan_module_tests(parallel asmplan_parallel)
 asmplan_module_tests(sequencing asmplan_sequencing asmplan_relations_model TBB::tbb)
 # The optimiser core is tested alone: linking asmplan_moea only shows it needs nothing of assembly.
 asmplan_module_tests(sequencing/moea asmplan_moea)
@@ -40,7 +41,19 @@ add_dependencies(apps_tests asm-relations asm-sequence asm-report asmplan_genera
 if(TARGET asm-motion)
   add_dependencies(apps_tests asm-motion asm-plan)
 endif()
-add_dependencies(sequencing_tests asm-sequence)  # sequence_cli_oracle_test runs the built tool
+add_dependencies(sequencing_tests asm-sequence)
+
+# The tools under mpirun (issue 13): only in the MPI build; mpirun runs as root with
+# --allow-run-as-root (CI).
+if(ASMPLAN_MPI AND TARGET asm-motion)
+  add_executable(apps_mpi_tests apps/mpi_ranks.cpp)
+  target_link_libraries(apps_mpi_tests PRIVATE GTest::gtest_main GTest::gmock asmplan_warnings)
+  target_compile_definitions(apps_mpi_tests PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}" ASMPLAN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  target_include_directories(apps_mpi_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(apps_mpi_tests asm-sequence asm-motion asm-plan asm-relations asmplan_generated_datasets)
+  gtest_discover_tests(apps_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()  # sequence_cli_oracle_test runs the built tool
 
 if(ASMPLAN_BENCHMARKS)
   add_subdirectory(bench)

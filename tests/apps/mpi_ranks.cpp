@@ -1,0 +1,98 @@
+// The tools under mpirun (issue 13, built with ASMPLAN_MPI): asm-sequence's plan.json and
+// pareto.csv, asm-motion data's relations.json (its motion section) and asm-plan's three files
+// from 2 and 3 oversubscribed ranks, with 1 or 2 threads each, equal the one-process run's byte
+// for byte; a checkpoint written by one process is resumed by 3 ranks to the same output.
+#include "tests/apps/cli_harness.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using asmplan::cli_testing::quoted;
+using asmplan::cli_testing::Result;
+using asmplan::cli_testing::slurp;
+
+std::string tool(const std::string& name) { return quoted(fs::path(ASMPLAN_BINARY_DIR) / "apps" / name); }
+std::string chainsaw() { return quoted(fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw" / "assembly.json"); }
+
+/// Runs `mpirun -np N TOOL ...` (as root too: CI runs as root).
+class MpiRuns : public asmplan::cli_testing::CliHarness {
+ protected:
+  MpiRuns() : CliHarness(ASMPLAN_MPIEXEC, "mpi-ranks") {}
+  Result ranks(int n, const std::string& command) const {
+    return run("--oversubscribe --allow-run-as-root -np " + std::to_string(n) + " " + command);
+  }
+  /// A one-process run (no mpirun) in the work folder; its exit code as std::system returns it.
+  Result alone(const std::string& command) const {
+    const std::string line = "cd " + quoted(work("")) + " && " + command + " > /dev/null 2>&1";
+    Result out;
+    out.exit_code = std::system(line.c_str());
+    return out;
+  }
+  void expect_same(const std::vector<std::string>& reference, const std::vector<std::string>& other) const {
+    for (std::size_t i = 0; i < reference.size(); ++i) {
+      ASSERT_TRUE(fs::exists(work(other[i]))) << other[i];
+      EXPECT_EQ(slurp(work(other[i])), slurp(work(reference[i]))) << other[i] << " differs from " << reference[i];
+    }
+  }
+};
+
+TEST_F(MpiRuns, SequenceOutputsEqualTheOneProcessRun) {
+  const std::string common = tool("asm-sequence") + " " + quoted(fs::path(ASMPLAN_SOURCE_DIR) / "tests/data/chainsaw_like_relations.json") +
+                             " --trials 30 --generations 80 --seed 3";
+  ASSERT_EQ(alone(common + " --threads 1 -o plan.json --pareto pareto.csv").exit_code, 0);
+  const Result two = ranks(2, common + " --threads 1 -o plan2.json --pareto pareto2.csv");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  expect_same({"plan.json", "pareto.csv"}, {"plan2.json", "pareto2.csv"});
+  const Result three = ranks(3, common + " --threads 2 -o plan3.json --pareto pareto3.csv");
+  ASSERT_EQ(three.exit_code, 0) << three.err;
+  expect_same({"plan.json", "pareto.csv"}, {"plan3.json", "pareto3.csv"});
+  // Only the root reports: one progress line per 5 %, not one per rank.
+  EXPECT_EQ(std::count(three.err.begin(), three.err.end(), '\n'), 20) << three.err;
+}
+
+TEST_F(MpiRuns, SequenceCheckpointOfOneProcessResumesUnderThreeRanks) {
+  const std::string common = tool("asm-sequence") + " " + quoted(fs::path(ASMPLAN_SOURCE_DIR) / "tests/data/chainsaw_like_relations.json") +
+                             " --trials 30 --generations 80 --seed 3";
+  ASSERT_EQ(alone(common + " -o plan.json").exit_code, 0);
+  ASSERT_EQ(alone(common + " -o partial.json --checkpoint run.ckpt").exit_code, 0);
+  // Keep the header and the first 10 records: a run stopped after 10 trials.
+  std::istringstream in(slurp(work("run.ckpt")));
+  std::string line, kept;
+  for (int i = 0; i < 11 && std::getline(in, line); ++i) kept += line + "\n";
+  std::ofstream(work("run.ckpt"), std::ios::binary | std::ios::trunc) << kept;
+  const Result resumed = ranks(3, common + " -o resumed.json --checkpoint run.ckpt");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, ::testing::HasSubstr("resuming, 10 of 30 trials done"));
+  expect_same({"plan.json"}, {"resumed.json"});
+  EXPECT_EQ(asmplan::cli_testing::lines(slurp(work("run.ckpt"))), 31U);
+}
+
+TEST_F(MpiRuns, MotionSectionEqualsTheOneProcessRun) {
+  ASSERT_EQ(alone(tool("asm-relations") + " " + chainsaw() + " -o relations.json").exit_code, 0);
+  const std::string common = tool("asm-motion") + " data " + chainsaw() +
+                             " --relations relations.json --planner rrtconnect --max-context 1 --placements 1 --iterations 60 --time-limit 60";
+  ASSERT_EQ(alone(common + " --threads 1 -o one.json").exit_code, 0);
+  const Result two = ranks(2, common + " --threads 1 -o two.json");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const Result three = ranks(3, common + " --threads 2 -o three.json");
+  ASSERT_EQ(three.exit_code, 0) << three.err;
+  expect_same({"one.json", "one.json"}, {"two.json", "three.json"});
+  EXPECT_NE(slurp(work("one.json")).find("\"motion\""), std::string::npos);
+}
+
+TEST_F(MpiRuns, PlanOutputsEqualTheOneProcessRun) {
+  const std::string common = tool("asm-plan") + " " + chainsaw() +
+                             " --planner rrtconnect --max-context 1 --placements 1 --iterations 60 --trials 8 --generations 20";
+  ASSERT_EQ(alone(common + " --threads 1 -o one").exit_code, 0);
+  const Result two = ranks(2, common + " --threads 1 -o two");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  expect_same({"one/relations.json", "one/plan.json", "one/pareto.csv"}, {"two/relations.json", "two/plan.json", "two/pareto.csv"});
+}
+
+TEST_F(MpiRuns, BadInputExitsTwoOnEveryRank) {
+  const Result r = ranks(2, tool("asm-sequence") + " missing.json --trials 4");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("asm-sequence: error: "));
+}
+
+}  // namespace
