@@ -4,6 +4,7 @@
 // report page of those (issue 11) as DIR/report.html.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
 #include "motion/algorithm2.hpp"
+#include "parallel/jobs.hpp"
 #include "relations/analyze.hpp"
 #include "relations/part_graph.hpp"
 #include "relations/relations_io.hpp"
@@ -42,6 +44,7 @@ void validate(const PlanRun& o) {
 }
 
 int run_plan(PlanRun& o) {
+  const auto started = std::chrono::steady_clock::now();
   validate(o);
   const std::filesystem::path dir(o.output);
   cli::OutputSet outputs({o.input});
@@ -53,7 +56,8 @@ int run_plan(PlanRun& o) {
 
   const geometry::Assembly assembly = geometry::load_assembly(o.input, geometry::LoadOptions{o.unit, {}});
   relations::RelationSet relations = relations::analyze(assembly, {});
-  std::cerr << "asm-plan: relations: " << relations.contacts.size() << " ordered contacts\n";
+  const bool root = parallel::is_root();  // under mpirun every rank computes, the root reports and writes
+  if (root) std::cerr << "asm-plan: relations: " << relations.contacts.size() << " ordered contacts\n";
   const motion::Cell cell = o.cell.empty() ? motion::default_cell(assembly) : motion::read_cell(o.cell, assembly);
   o.motion.progress = [](std::size_t done, std::size_t total, double seconds) {
     if (done % std::max<std::size_t>(1, total / 20) != 0 && done != total) return;
@@ -61,16 +65,19 @@ int run_plan(PlanRun& o) {
                  seconds / static_cast<double>(done) * static_cast<double>(total - done));
   };
   motion::Algorithm2Result motion = motion::run_algorithm2(assembly, relations, cell, o.motion);
-  for (const std::string& warning : motion.warnings) std::cerr << "asm-plan: warning: " << warning << "\n";
+  for (const std::string& warning : motion.warnings)
+    if (root) std::cerr << "asm-plan: warning: " << warning << "\n";
   relations.motion = std::move(motion.motion);
 
   const sequencing::AssemblyProblem problem(
       relations, {sequencing::Feasibility::strict,
                   {sequencing::ObjectiveKind::difficulty, sequencing::ObjectiveKind::efficiency,
                    sequencing::ObjectiveKind::uncertainty}});
-  for (const auto& warning : problem.warnings()) std::cerr << "asm-plan: warning: " << warning << "\n";
+  for (const auto& warning : problem.warnings())
+    if (root) std::cerr << "asm-plan: warning: " << warning << "\n";
   const relations::PartGraph graph = relations::build_part_graph(relations);
   const sequencing::TrialsResult result = sequencing::run_trials(problem, graph, o.trials);
+  if (!root) return 0;
   const std::string source = std::filesystem::path(o.input).filename().string();
   const report::PendingFiles written{
       {"relations.json", relations::to_json(relations).dump(1) + "\n"},
@@ -83,6 +90,10 @@ int run_plan(PlanRun& o) {
   outputs.commit();
   std::printf("%s: %zu parts, %zu motion plans in %.1f s, %.1f %% of %zu trials available\n", source.c_str(),
               assembly.parts.size(), motion.plans.size(), motion.seconds, 100.0 * result.available_rate(), o.trials.trials);
+  // The split a cluster run scales by (docs/performance.md: Beyond one machine).
+  std::fprintf(stderr, "asm-plan: %d ranks: %.2f s in distributed jobs (motion plans, trials), %.2f s in all\n", parallel::ranks(),
+               parallel::distributed_seconds(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return 0;
 }
 
@@ -91,6 +102,7 @@ int run_plan(PlanRun& o) {
 
 int main(int argc, char** argv) {
   using namespace asmplan;
+  const parallel::Session session(argc, argv);  // motion plans and trials are distributed under mpirun
   return cli::run("asm-plan", [&] {
     CLI::App app{"asm-plan: relations, motion (Algorithm 2) and the optimised order of a product in one run"};
     cli::PlanRun o;
