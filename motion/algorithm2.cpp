@@ -106,6 +106,9 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
   if (options.gamma >= 0.0) problem.gamma = options.gamma;
   problem.particles = options.particles;
   problem.seed = plan_seed(options.seed, job.part, job.subset);
+  // A start inside a present part (the straight approach into the fit is blocked, tasks.hpp) is
+  // no plan: planners would only spend their initial belief's redraws and every expansion on it.
+  if (blocked_start(problem)) return out;
   auto planner = make_planner(options.planner);
   planner->setup(problem);
   Termination termination = Termination::seconds(options.time_limit);

@@ -27,13 +27,19 @@ struct TaskWorld {
  * The assembly task (SPEC 5.8) of part `part` into the parts with present[i] set, all at their
  * assembled poses in A (= W here): the moving body is the part, the goal its assembled pose
  * (identity), the goal contact state its contacts there, the start the pre-insertion pose (the
- * assembled pose moved against `insertion` until the part is clear of the subassembly, by steps
- * of 0.5 mm, then by `clearance` more), the
+ * assembled pose moved against `insertion`, by steps of 0.5 mm, until the part is out of its fit:
+ * clear of the subassembly by the initial belief's 2-sigma reach plus eps_c; then by `clearance`
+ * more; when the straight way out collides first, the start is where it does plus `clearance`,
+ * which blocked_start reports), the
  * workspace the box around the present parts and both poses grown by `margin`, rho half the
  * part's bounding-box diagonal, eps_c the part's default (scenes.hpp).
  * @throws std::invalid_argument when `part` is present too or out of range.
  */
 PlanningProblem assembly_task(const geometry::Assembly& assembly, int part, const std::vector<bool>& present,
                               const AssemblyTaskOptions& options, TaskWorld& world);
+
+/// Whether the problem's start pose collides (the straight approach into the part's fit is
+/// blocked by a present part, assembly_task): no plan can begin there.
+bool blocked_start(const PlanningProblem& problem);
 
 }  // namespace asmplan::motion

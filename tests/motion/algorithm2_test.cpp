@@ -1,11 +1,13 @@
-// Algorithm 2 (motion/algorithm2.hpp) on a product with a known answer: a block P standing on a
-// base plate B under a cap C that floats 20 mm above it. P's pre-insertion pose (its 20 mm height
-// plus 5 mm above its seat) lies inside C, so P can only be assembled before C: the motion sets
-// must forbid every order that places C first, and the cap's own task is free of P.
+// Algorithm 2 (motion/algorithm2.hpp) on a product with a known answer: a block P standing 18 mm
+// deep in a pocket of the base plate B, under a cap C that floats 10 mm above P. With B in place P
+// comes clear of the pocket only 18 mm up, so its pre-insertion pose (5 mm beyond that, motion/
+// tasks.cpp) reaches into C: P can only be assembled before C, and the motion sets must forbid
+// every order that places C first. Without B (C alone) P starts 5 mm up, below C.
 #include <gtest/gtest.h>
 
 #include <tbb/global_control.h>
 
+#include "datasets/csg.hpp"
 #include "motion/algorithm2.hpp"
 #include "relations/relations_io.hpp"
 #include "world_fixtures.hpp"
@@ -17,13 +19,17 @@ struct CappedBlock {
   geometry::Assembly assembly;
   relations::RelationSet relations;
   CappedBlock() {
-    assembly.parts = {testing::box_part("B", {-50, -50, -10}, {50, 50, 0}), testing::box_part("P", {-10, -10, 0}, {10, 10, 20}),
-                      testing::box_part("C", {-30, -30, 40}, {30, 30, 50})};
+    geometry::Part base = testing::box_part("B", {-50, -50, -20}, {50, 50, 0});
+    // The pocket: 1 mm of clearance around P, its cutter overshooting B's top face (csg.hpp).
+    base.mesh = datasets::difference(base.mesh, {geometry::box({-11, -11, -18}, {11, 11, 1})});
+    base.mass = geometry::mass_properties(base.mesh);
+    assembly.parts = {base, testing::box_part("P", {-10, -10, -18}, {10, 10, 22}),
+                      testing::box_part("C", {-30, -30, 32}, {30, 30, 42})};
     assembly.parts[0].is_base = true;
     for (int i = 0; i < 3; ++i)
       relations.parts.push_back({i, assembly.parts[static_cast<std::size_t>(i)].name, "graspable", i == 0, {}, 0.0});
     relations.contact = relations::IntMatrix::Zero(3, 3);
-    relations.contact(0, 1) = relations.contact(1, 0) = 1;  // P stands on B; C touches nothing
+    relations.contact(0, 1) = relations.contact(1, 0) = 1;  // P stands on B's pocket floor; C touches nothing
   }
 };
 
@@ -55,36 +61,33 @@ const PlannedSubassembly& plan_of(const Algorithm2Result& r, int part, const std
 }
 
 TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
-  // Open: written when the pre-insertion pose was the part's whole height above its seat; the task
-  // builder now starts where the part first comes clear of the subassembly plus 5 mm (motion/tasks.cpp,
-  // engagement), which puts P's start 5.5 mm up, below the cap, so this product no longer blocks P.
-  // The product must be rebuilt (P engaged in a pocket of B deeper than the gap to C).
-  GTEST_SKIP() << "product predates the clear-of-subassembly pre-insertion pose (see comment)";
   const CappedBlock product;
   const Cell cell = default_cell(product.assembly);
   const Algorithm2Result r = run_algorithm2(product.assembly, product.relations, cell, quick_options());
-  // Contexts: P's corridor (z 0..45 grown by 5 mm) meets C; its neighbour B touches it. C's
-  // corridor (z 40..65) meets neither B nor P.
+  // Contexts (no removal data: every part leaves along +z). P's corridor (its box swept 40 + 5 mm
+  // up, z -18..67, grown by 5 mm) meets C; its neighbour B touches it. C's corridor (z 27..62 with
+  // the margin) stays 5 mm above P's top. B's corridor (z -20..25, grown to 30) stays below C.
   EXPECT_EQ(r.contexts[P], (std::vector<int>{B, C}));
   EXPECT_EQ(r.contexts[C], (std::vector<int>{}));
-  EXPECT_EQ(r.contexts[B], (std::vector<int>{P}));  // C is above B's corridor (z -10..20)
+  EXPECT_EQ(r.contexts[B], (std::vector<int>{P}));
   EXPECT_EQ(r.plans.size(), 2u + 4u + 1u);
   EXPECT_TRUE(plan_of(r, P, {B}).solved);
-  EXPECT_FALSE(plan_of(r, P, {C}).solved);  // the start pose is inside the cap
-  EXPECT_FALSE(plan_of(r, P, {B, C}).solved);
+  EXPECT_TRUE(plan_of(r, P, {C}).solved);       // no pocket: P starts 5 mm up, below C
+  EXPECT_FALSE(plan_of(r, P, {B, C}).solved);   // the start pose (P 23.5 mm up) is inside the cap
   EXPECT_TRUE(plan_of(r, C, {}).solved);
 
   EXPECT_TRUE(placeable(r.motion, P, {B}));
-  EXPECT_FALSE(placeable(r.motion, P, {B, C}));  // X^mf forbids B, C, P
-  EXPECT_FALSE(placeable(r.motion, P, {C}));
+  EXPECT_FALSE(placeable(r.motion, P, {B, C}));  // X^mf (strict eq. 2) forbids B, C, P
   EXPECT_TRUE(placeable(r.motion, C, {B, P}));
-  EXPECT_EQ(r.motion.feasible(C, P), 0);
+  // Pairwise each earlier part alone is fine (P into {C} alone was solved).
+  EXPECT_EQ(r.motion.feasible(C, P), 1);
   EXPECT_EQ(r.motion.feasible(B, P), 1);
-  // Uncertainty entries: one per solved plan, RRT-family plans score US = 1 (SPEC 5.7).
-  // P: the empty subassembly and {B} (in subset order); {C} and {B, C} failed.
-  ASSERT_EQ(r.motion.uncertainty[P].assembly.size(), 2u);
+  // Uncertainty entries: one per solved plan in subset order, RRT-family plans score US = 1
+  // (SPEC 5.7). P: {}, {B}, {C}; {B, C} failed.
+  ASSERT_EQ(r.motion.uncertainty[P].assembly.size(), 3u);
   EXPECT_EQ(r.motion.uncertainty[P].assembly[0].with, (relations::PartMask{0u}));
   EXPECT_EQ(r.motion.uncertainty[P].assembly[1].with, (relations::PartMask{1u << B}));
+  EXPECT_EQ(r.motion.uncertainty[P].assembly[2].with, (relations::PartMask{1u << C}));
   EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].assembly[1].score, 1.0);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "geometry/load.hpp"
 #include "motion/policy_io.hpp"
@@ -29,15 +30,17 @@ Isometry3d lifted(double z) {
   return T;
 }
 
-/// The pre-insertion pose is `clearance` (5 mm) beyond where the part comes clear: there it is
-/// clear, and 0.5 mm lower than that first clear pose it still touches.
+/// The pre-insertion pose is `clearance` (5 mm) beyond where the part comes out of its fit: there
+/// it is clear of everything by the initial belief's 2-sigma reach (2 x 0.5 mm, 2 x 0.5 deg at
+/// rho) plus eps_c, and 0.5 mm lower than that first such pose it is not.
 void expect_pre_insertion(const PlanningProblem& p) {
-  const double eps = p.world->eps_c();
+  const double slack = 2.0 * 0.5 + 2.0 * (0.5 * std::numbers::pi / 180.0) * p.rho + p.world->eps_c();
   const double clear_at = p.start.translation().z() - 5.0;
-  EXPECT_GE(p.world->clearance(p.body, lifted(clear_at), eps).distance, eps);
+  EXPECT_GE(p.world->clearance(p.body, lifted(clear_at), slack).distance, slack);
   if (clear_at > 0.0) {
-    EXPECT_LT(p.world->clearance(p.body, lifted(clear_at - 0.5), eps).distance, eps);
+    EXPECT_LT(p.world->clearance(p.body, lifted(clear_at - 0.5), slack).distance, slack);
   }
+  EXPECT_FALSE(blocked_start(p));
 }
 
 /// Plans with RRT-Connect and checks the policy and its file: from the start to the assembled
