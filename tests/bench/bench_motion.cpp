@@ -61,37 +61,29 @@ const Fixture& fixture() {
   return f;
 }
 
-void CollideOurs(benchmark::State& state) {
-  const Fixture& f = fixture();
+/// Times `colliding(T)` over the fixture's poses; counts the colliding ones (collide/*).
+template <typename Colliding>
+void count_collisions(benchmark::State& state, const Fixture& f, Colliding colliding) {
   int hits = 0;
   for (auto _ : state) {
     hits = 0;
-    for (const Isometry3d& T : f.poses) hits += f.world.colliding(f.scene.body, T) ? 1 : 0;
+    for (const Isometry3d& T : f.poses) hits += colliding(T) ? 1 : 0;
   }
   state.counters["poses"] = static_cast<double>(f.poses.size());
   state.counters["colliding"] = hits;
 }
 
-void CollideFcl(benchmark::State& state) {
-  const Fixture& f = fixture();
-  int hits = 0;
-  for (auto _ : state) {
-    hits = 0;
-    for (const Isometry3d& T : f.poses) hits += f.fcl.colliding(T) ? 1 : 0;
-  }
-  state.counters["poses"] = static_cast<double>(f.poses.size());
-  state.counters["colliding"] = hits;
-}
-
-void SweepOurs(benchmark::State& state) {
-  const Fixture& f = fixture();
+/// Times `first_contact(T, d)` (the fraction of d travelled at first contact, 1 when free) over
+/// the fixture's sweeps; counts the hits and averages the fraction (sweep/*).
+template <typename FirstContact>
+void count_sweeps(benchmark::State& state, const Fixture& f, FirstContact first_contact) {
   int hits = 0;
   double t_sum = 0.0;
   for (auto _ : state) {
     hits = 0;
     t_sum = 0.0;
     for (const auto& [T, d] : f.sweeps) {
-      const Sweep s = f.world.first_contact(f.scene.body, T, d);
+      const Sweep s = first_contact(T, d);
       hits += s.hit ? 1 : 0;
       t_sum += s.t;
     }
@@ -101,22 +93,29 @@ void SweepOurs(benchmark::State& state) {
   state.counters["mean_t"] = t_sum / static_cast<double>(f.sweeps.size());
 }
 
+void CollideOurs(benchmark::State& state) {
+  const Fixture& f = fixture();
+  count_collisions(state, f, [&f](const Isometry3d& T) { return f.world.colliding(f.scene.body, T); });
+}
+
+void CollideFcl(benchmark::State& state) {
+  const Fixture& f = fixture();
+  count_collisions(state, f, [&f](const Isometry3d& T) { return f.fcl.colliding(T); });
+}
+
+void SweepOurs(benchmark::State& state) {
+  const Fixture& f = fixture();
+  count_sweeps(state, f, [&f](const Isometry3d& T, const Vector3d& d) { return f.world.first_contact(f.scene.body, T, d); });
+}
+
 void SweepFcl(benchmark::State& state) {
   const Fixture& f = fixture();
-  int hits = 0;
-  double t_sum = 0.0;
-  for (auto _ : state) {
-    hits = 0;
-    t_sum = 0.0;
-    for (const auto& [T, d] : f.sweeps) {
-      const double t = f.fcl.first_contact(T, d, 0.25 * f.scene.eps_c);
-      hits += t < 1.0 ? 1 : 0;
-      t_sum += t;
-    }
-  }
-  state.counters["sweeps"] = static_cast<double>(f.sweeps.size());
-  state.counters["hits"] = hits;
-  state.counters["mean_t"] = t_sum / static_cast<double>(f.sweeps.size());
+  count_sweeps(state, f, [&f](const Isometry3d& T, const Vector3d& d) {
+    Sweep s;
+    s.t = f.fcl.first_contact(T, d, 0.25 * f.scene.eps_c);
+    s.hit = s.t < 1.0;
+    return s;
+  });
 }
 
 /// CPU time of the whole process (every thread), seconds.
