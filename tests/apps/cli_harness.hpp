@@ -52,6 +52,21 @@ inline std::size_t lines(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
+/// The built tool `name` (asm-relations, asm-motion, ...).
+inline std::filesystem::path tool(const std::string& name) { return std::filesystem::path(ASMPLAN_BINARY_DIR) / "apps" / name; }
+
+/// The datasets asm-datasets generates into the build tree.
+inline const std::filesystem::path kDatasets = std::filesystem::path(ASMPLAN_BINARY_DIR) / "datasets";
+
+/// The generated chainsaw's manifest, and the same quoted for the shell.
+inline const std::filesystem::path kChainsaw = kDatasets / "chainsaw" / "assembly.json";
+inline std::string chainsaw() { return quoted(kChainsaw); }
+
+/// The hand-kept 14-part relations.json fixture (tests/data), quoted for the shell.
+inline std::string chainsaw_like() {
+  return quoted(std::filesystem::path(ASMPLAN_SOURCE_DIR) / "tests/data/chainsaw_like_relations.json");
+}
+
 class CliHarness : public ::testing::Test {
  protected:
   /// `binary`: the tool under test (its file name prefixes its error lines); `tag` names the
@@ -76,9 +91,12 @@ class CliHarness : public ::testing::Test {
     return work(name);
   }
 
-  /// Runs the binary inside the work folder, so relative outputs (and any stray file) land there.
-  Result run(const std::string& arguments) const {
-    const std::string command = "cd '" + (root_ / "work").string() + "' && '" + binary_.string() + "' " + arguments +
+  /// Runs the tool under test inside the work folder, so relative outputs (and any stray file) land there.
+  Result run(const std::string& arguments) const { return run(binary_, arguments); }
+
+  /// Runs `binary` as `run` does (another tool, to make its output an input).
+  Result run(const std::filesystem::path& binary, const std::string& arguments) const {
+    const std::string command = "cd '" + (root_ / "work").string() + "' && '" + binary.string() + "' " + arguments +
                                 " > '" + (root_ / "capture" / "out").string() + "' 2> '" +
                                 (root_ / "capture" / "err").string() + "'";
     const int status = std::system(command.c_str());

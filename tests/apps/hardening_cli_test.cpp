@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -13,12 +12,10 @@
 
 #include "tests/apps/cli_harness.hpp"
 
+namespace asmplan::cli_testing {
 namespace {
 
 namespace fs = std::filesystem;
-using asmplan::cli_testing::kBoxObj;
-using asmplan::cli_testing::Result;
-using asmplan::cli_testing::slurp;
 using ::testing::HasSubstr;
 
 /// Two of kBoxObj's blocks side by side (b on a's +x face): a manifest of one mesh file.
@@ -37,20 +34,20 @@ std::string ply(long long vertices, long long faces, const std::string& body) {
 const char* const kTetraVertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
 const char* const kTetraFaces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 
-class RelationsHardening : public asmplan::cli_testing::CliHarness {
+class RelationsHardening : public CliHarness {
  protected:
-  RelationsHardening() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations", "hardening-rel") {}
+  RelationsHardening() : CliHarness(tool("asm-relations"), "hardening-rel") {}
 };
 
-class SequenceHardening : public asmplan::cli_testing::CliHarness {
+class SequenceHardening : public CliHarness {
  protected:
-  SequenceHardening() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-sequence", "hardening-seq") {}
+  SequenceHardening() : CliHarness(tool("asm-sequence"), "hardening-seq") {}
   /// relations.json of kTwoBlocks, written by asm-relations into the work folder.
   void write_relations() {
     input("block.obj", kBoxObj);
     input("two.json", kTwoBlocks);
-    const std::string tool = (fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations").string();
-    ASSERT_EQ(std::system(("cd '" + (root_ / "work").string() + "' && '" + tool + "' two.json -o relations.json 2>/dev/null").c_str()), 0);
+    const Result r = run(tool("asm-relations"), "two.json -o relations.json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
   }
 };
 
@@ -319,3 +316,4 @@ TEST_F(SequenceHardening, RelationsFilesSayWhatIsWrongWhereItIs) {
 }
 
 }  // namespace
+}  // namespace asmplan::cli_testing

@@ -9,16 +9,15 @@
 
 #include "tests/apps/cli_harness.hpp"
 
+namespace asmplan::cli_testing {
 namespace {
 
 namespace fs = std::filesystem;
-using asmplan::cli_testing::kBoxObj;
-using asmplan::cli_testing::Result;
 using ::testing::HasSubstr;
 
-class InspectCli : public asmplan::cli_testing::CliHarness {
+class InspectCli : public CliHarness {
  protected:
-  InspectCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations", "inspect-cli") {}
+  InspectCli() : CliHarness(tool("asm-relations"), "inspect-cli") {}
 };
 
 TEST_F(InspectCli, PrintsThePartsTable) {
@@ -58,7 +57,7 @@ TEST_F(InspectCli, JsonDocumentWithUnitOverride) {
 TEST_F(InspectCli, LabelsFromShapeWithTheirReasonAndRecognisedSurfaces) {
   // Vendor file names say nothing (SPEC 3): the STL files of datasets/contacts/vendor_names alone,
   // without their manifest.
-  const fs::path generated = fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "contacts" / "vendor_names";
+  const fs::path generated = kDatasets / "contacts" / "vendor_names";
   fs::create_directories(work("vendor"));
   for (const char* name : {"01_BASE.stl", "07_DIN933_M6.stl", "15_SLBNR6.stl"})
     fs::copy_file(generated / name, work("vendor") / name);
@@ -148,3 +147,4 @@ TEST_F(InspectCli, BadInputExitsTwoWithOneLine) {
 }
 
 }  // namespace
+}  // namespace asmplan::cli_testing

@@ -12,20 +12,15 @@
 
 #include "tests/apps/cli_harness.hpp"
 
+namespace asmplan::cli_testing {
 namespace {
 
-namespace fs = std::filesystem;
-using asmplan::cli_testing::quoted;
-using asmplan::cli_testing::Result;
-using asmplan::cli_testing::slurp;
 using ::testing::HasSubstr;
 using nlohmann::json;
 
-std::string chainsaw() { return quoted(fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw" / "assembly.json"); }
-
-class MotionCli : public asmplan::cli_testing::CliHarness {
+class MotionCli : public CliHarness {
  protected:
-  MotionCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-motion", "motion-cli") {}
+  MotionCli() : CliHarness(tool("asm-motion"), "motion-cli") {}
 };
 
 TEST_F(MotionCli, GraspsFileAndTableAgree) {
@@ -108,8 +103,8 @@ TEST_F(MotionCli, WrittenCellReadsBackToTheSameGrasps) {
 TEST_F(MotionCli, RelationsGiveLabelsAndTolerance) {
   // asm-relations' output, with P4 relabelled by hand from bolt to graspable: the gripper takes it,
   // and every check uses the file's tolerance as eps_c.
-  const fs::path relations_tool = fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations";
-  ASSERT_EQ(std::system((quoted(relations_tool) + " " + chainsaw() + " -o " + quoted(work("r.json")) + " 2> /dev/null").c_str()), 0);
+  const Result made = run(tool("asm-relations"), chainsaw() + " -o r.json");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
   json relations = json::parse(slurp(work("r.json")));
   for (json& part : relations["parts"])
     if (part["name"] == "P4") part["label"] = "graspable";
@@ -132,10 +127,10 @@ TEST_F(MotionCli, BadInputExitsTwoWithOneLine) {
   expect_bad_input("grasps " + quoted(work("nothing.obj")) + " -o g.json", "nothing.obj");
   input("cell.json", R"({"format": "asmplan.cell", "version": 2})");
   expect_bad_input("grasps " + chainsaw() + " --part P2 --cell cell.json -o g.json", "cell.json: version: unsupported version 2");
-  const std::string other = quoted(fs::path(ASMPLAN_SOURCE_DIR) / "tests/data/chainsaw_like_relations.json");
-  expect_bad_input("grasps " + chainsaw() + " --relations " + other + " -o g.json", "--relations: part 'body'");
+  expect_bad_input("grasps " + chainsaw() + " --relations " + chainsaw_like() + " -o g.json", "--relations: part 'body'");
   expect_bad_input("grasps", "");
   expect_bad_input("", "");
 }
 
 }  // namespace
+}  // namespace asmplan::cli_testing

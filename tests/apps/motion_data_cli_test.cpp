@@ -10,26 +10,19 @@
 
 #include "tests/apps/cli_harness.hpp"
 
+namespace asmplan::cli_testing {
 namespace {
 
 namespace fs = std::filesystem;
-using asmplan::cli_testing::quoted;
-using asmplan::cli_testing::Result;
-using asmplan::cli_testing::slurp;
 using ::testing::HasSubstr;
 
-std::string chainsaw() { return quoted(fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw" / "assembly.json"); }
-
-class MotionDataCli : public asmplan::cli_testing::CliHarness {
+class MotionDataCli : public CliHarness {
  protected:
-  MotionDataCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-motion", "motion-data-cli") {}
+  MotionDataCli() : CliHarness(tool("asm-motion"), "motion-data-cli") {}
   void SetUp() override {
     CliHarness::SetUp();
-    const std::string relations = quoted(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations");
-    ASSERT_EQ(std::system(("cd " + quoted(work("")) + " && " + relations + " " + chainsaw() +
-                           " -o relations.json 2> /dev/null")
-                              .c_str()),
-              0);
+    const Result r = run(tool("asm-relations"), chainsaw() + " -o relations.json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   /// A small, reproducible run: contexts of at most one part, 1 placement, 60 expansions per plan.
   std::string data(const std::string& output, int threads) const {
@@ -68,11 +61,8 @@ TEST_F(MotionDataCli, MotionSectionIsReadableAndTheSameOnOneAndTwoThreads) {
     EXPECT_EQ(scores["pick"], 1.0);
   }
   // asm-sequence reads it back (the documented format): a plan with three objectives.
-  const std::string sequence = quoted(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-sequence");
-  ASSERT_EQ(std::system(("cd " + quoted(work("")) + " && " + sequence +
-                         " one.json --objectives d,e,u --trials 2 --generations 5 -o plan.json 2> /dev/null > /dev/null")
-                            .c_str()),
-            0);
+  const Result planned = run(tool("asm-sequence"), "one.json --objectives d,e,u --trials 2 --generations 5 -o plan.json");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
   EXPECT_EQ(nlohmann::json::parse(slurp(work("plan.json")))["optimised"].size(), 3U);
 }
 
@@ -82,8 +72,8 @@ TEST_F(MotionDataCli, BadOptionsExitTwoWithOneLine) {
   expect_bad_input("data " + chainsaw() + " --relations relations.json --placements 0 -o m.json", "--placements");
   expect_bad_input("data " + chainsaw() + " --relations relations.json --iterations 0 -o m.json", "--iterations");
   expect_bad_input("data " + chainsaw() + " --relations relations.json -o relations.json", "-o: refusing to write");
-  const std::string other = quoted(fs::path(ASMPLAN_SOURCE_DIR) / "tests/data/chainsaw_like_relations.json");
-  expect_bad_input("data " + chainsaw() + " --relations " + other + " -o m.json", "--relations: part 'body'");
+  expect_bad_input("data " + chainsaw() + " --relations " + chainsaw_like() + " -o m.json", "--relations: part 'body'");
 }
 
 }  // namespace
+}  // namespace asmplan::cli_testing

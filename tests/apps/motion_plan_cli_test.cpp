@@ -14,20 +14,15 @@
 
 #include "tests/apps/cli_harness.hpp"
 
+namespace asmplan::cli_testing {
 namespace {
 
-namespace fs = std::filesystem;
-using asmplan::cli_testing::quoted;
-using asmplan::cli_testing::Result;
-using asmplan::cli_testing::slurp;
 using ::testing::StartsWith;
 using nlohmann::json;
 
-fs::path chainsaw() { return fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw" / "assembly.json"; }
-
 /// The motor P2 into the base P1 alone, noise-free (RRT-Connect: one particle per belief).
 std::string motor_into_base(const std::string& extra) {
-  return "plan " + quoted(chainsaw()) + " --part P2 --with P1 --planner rrtconnect --time-limit 5 " + extra;
+  return "plan " + chainsaw() + " --part P2 --with P1 --planner rrtconnect --time-limit 5 " + extra;
 }
 
 void expect_translation(const json& pose, double x, double y, double z) {
@@ -42,9 +37,9 @@ void expect_identity_rotation(const json& pose) {
   EXPECT_NEAR(std::abs(pose["quaternion"][0].get<double>()), 1.0, 1e-9);
 }
 
-class MotionPlanCli : public asmplan::cli_testing::CliHarness {
+class MotionPlanCli : public CliHarness {
  protected:
-  MotionPlanCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-motion", "plan-cli") {}
+  MotionPlanCli() : CliHarness(tool("asm-motion"), "plan-cli") {}
 };
 
 TEST_F(MotionPlanCli, RrtConnectWritesTheMotorsPolicy) {
@@ -52,13 +47,13 @@ TEST_F(MotionPlanCli, RrtConnectWritesTheMotorsPolicy) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   EXPECT_THAT(r.out, StartsWith("rrtconnect assembly of P2: solved in "));
-  EXPECT_EQ(asmplan::cli_testing::lines(r.out), 1U) << r.out;
+  EXPECT_EQ(lines(r.out), 1U) << r.out;
   EXPECT_EQ(work_files(), (std::set<std::string>{"p2.json"}));
 
   const json p = json::parse(slurp(work("p2.json")));
   EXPECT_EQ(p["format"], "asmplan.policy");
   EXPECT_EQ(p["version"], 1);
-  EXPECT_EQ(p["input"], chainsaw().string());
+  EXPECT_EQ(p["input"], kChainsaw.string());
   EXPECT_EQ(p["part"], "P2");
   EXPECT_EQ(p["task"], "assembly");
   EXPECT_EQ(p["placement"], 0);
@@ -120,7 +115,7 @@ TEST_F(MotionPlanCli, SameSeedWritesTheSamePolicyAndGammaIsRecorded) {
 }
 
 TEST_F(MotionPlanCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
-  const std::string in = quoted(chainsaw());
+  const std::string in = chainsaw();
   expect_bad_input("plan " + in + " --part P99 -o p.json", "--part: no part named \"P99\" in the assembly");
   expect_bad_input("plan " + in + " --part P2 --with P1,P99 -o p.json", "--with: no part named \"P99\"");
   expect_bad_input("plan " + in + " --part P2 --with P2 -o p.json", "--with: the moving part \"P2\"");
@@ -141,3 +136,4 @@ TEST_F(MotionPlanCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
 }
 
 }  // namespace
+}  // namespace asmplan::cli_testing

@@ -10,20 +10,17 @@
 
 #include "tests/apps/cli_harness.hpp"
 
+namespace asmplan::cli_testing {
 namespace {
 
 namespace fs = std::filesystem;
-using asmplan::cli_testing::quoted;
-using asmplan::cli_testing::Result;
-using asmplan::cli_testing::slurp;
 using nlohmann::json;
 
-const fs::path kDatasets = fs::path(ASMPLAN_BINARY_DIR) / "datasets";
 const std::string kQuick = " --planner rrtconnect --max-context 2 --placements 1 --iterations 60 --trials 4 --generations 20";
 
-class PlanCli : public asmplan::cli_testing::CliHarness {
+class PlanCli : public CliHarness {
  protected:
-  PlanCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-plan", "plan-cli") {}
+  PlanCli() : CliHarness(tool("asm-plan"), "plan-cli") {}
   /// Runs asm-plan on `input` into `dir` and checks the three files; returns the part count.
   std::size_t plan(const std::string& input, const std::string& dir, int threads) const {
     const Result r = run(input + " -o " + dir + kQuick + " --threads " + std::to_string(threads));
@@ -65,3 +62,4 @@ TEST_F(PlanCli, BadInputExitsTwoAndWritesNothing) {
 }
 
 }  // namespace
+}  // namespace asmplan::cli_testing

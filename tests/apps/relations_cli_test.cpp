@@ -10,29 +10,22 @@
 
 #include "tests/apps/cli_harness.hpp"
 
+namespace asmplan::cli_testing {
 namespace {
 
 namespace fs = std::filesystem;
-using asmplan::cli_testing::kBoxObj;
-using asmplan::cli_testing::lines;
-using asmplan::cli_testing::quoted;
-using asmplan::cli_testing::Result;
-using asmplan::cli_testing::slurp;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-const fs::path kDatasets = fs::path(ASMPLAN_BINARY_DIR) / "datasets";
-
-class RelationsCli : public asmplan::cli_testing::CliHarness {
+class RelationsCli : public CliHarness {
  protected:
-  RelationsCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations", "relations-cli") {}
+  RelationsCli() : CliHarness(tool("asm-relations"), "relations-cli") {}
 
   static std::string primitive(const std::string& name) { return quoted(kDatasets / "primitives" / name / "assembly.json"); }
 };
 
 TEST_F(RelationsCli, ChainsawWritesJsonCsvAndDot) {
-  const std::string chainsaw = quoted(kDatasets / "chainsaw" / "assembly.json");
-  const Result r = run(chainsaw + " -o relations.json --csv matrices --dot parts.dot");
+  const Result r = run(chainsaw() + " -o relations.json --csv matrices --dot parts.dot");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;  // files requested: stdout stays quiet
   for (const char* stage : {": load: 14 parts", ": contacts: ", ": classification: ", ": removal: "})
@@ -185,3 +178,4 @@ TEST_F(RelationsCli, FailuresLeaveExistingOutputsUntouched) {
 }
 
 }  // namespace
+}  // namespace asmplan::cli_testing

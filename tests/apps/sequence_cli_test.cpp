@@ -3,7 +3,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,18 +11,13 @@
 
 #include "tests/apps/cli_harness.hpp"
 
+namespace asmplan::cli_testing {
 namespace {
 
 namespace fs = std::filesystem;
-using asmplan::cli_testing::quoted;
-using asmplan::cli_testing::Result;
-using asmplan::cli_testing::slurp;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 using Files = std::set<std::string>;
-
-/// The 14-part fixture, quoted for the shell.
-std::string chainsaw_like() { return quoted(fs::path(ASMPLAN_SOURCE_DIR) / "tests/data/chainsaw_like_relations.json"); }
 
 /// Three parts, hand-written with only the needed fields; the screw can only follow the pin.
 const char* const kMinimal = R"({
@@ -36,9 +30,9 @@ const char* const kMinimal = R"({
     "free": [[0, 1, 1], [1, 0, 1], [1, 0, 0]],
     "doc": [[0, 8, 0], [8, 0, 10], [0, 10, 0]]}})";
 
-class SequenceCli : public asmplan::cli_testing::CliHarness {
+class SequenceCli : public CliHarness {
  protected:
-  SequenceCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-sequence", "seq-cli") {}
+  SequenceCli() : CliHarness(tool("asm-sequence"), "seq-cli") {}
 };
 
 TEST_F(SequenceCli, WritesPlanAndParetoFront) {
@@ -73,17 +67,14 @@ TEST_F(SequenceCli, WritesPlanAndParetoFront) {
 TEST_F(SequenceCli, ChainsawPlansRespectTheDocumentedPrecedences) {
   // The generated chainsaw (datasets/chainsaw) through asm-relations, then asm-sequence; every
   // precedence of its expected.json must hold in the plan's order.
-  const fs::path dataset = fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw";
-  const std::string relations_binary = (fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations").string();
-  const std::string make_relations = "'" + relations_binary + "' '" + (dataset / "assembly.json").string() + "' -o '" +
-                                     work("chainsaw.json").string() + "' 2> /dev/null";
-  ASSERT_EQ(std::system(make_relations.c_str()), 0);
+  const Result made = run(tool("asm-relations"), chainsaw() + " -o chainsaw.json");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
   const Result r = run("chainsaw.json --trials 20 --generations 200 -o plan.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto plan = nlohmann::json::parse(slurp(work("plan.json")));
   EXPECT_EQ(plan["available_rate"], 1.0);
   EXPECT_EQ(plan["feasibility"], "strict");
-  const auto expected = nlohmann::json::parse(slurp(dataset / "expected.json"));
+  const auto expected = nlohmann::json::parse(slurp(kDatasets / "chainsaw" / "expected.json"));
   ASSERT_FALSE(expected["precedences"].empty());
   std::map<std::string, std::size_t> position;
   for (std::size_t p = 0; p < plan["order"].size(); ++p) position[plan["order"][p].get<std::string>()] = p;
@@ -184,3 +175,4 @@ TEST_F(SequenceCli, FailedWriteLeavesNoFile) {
 }
 
 }  // namespace
+}  // namespace asmplan::cli_testing

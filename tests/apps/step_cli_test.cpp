@@ -3,36 +3,32 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/apps/cli_harness.hpp"
 
+namespace asmplan::cli_testing {
 namespace {
 
 namespace fs = std::filesystem;
-namespace ct = asmplan::cli_testing;
 using ::testing::HasSubstr;
 
-const fs::path kStep = fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "step";
+const fs::path kStep = kDatasets / "step";
 
-std::string product(const std::string& name) { return ct::quoted(kStep / name / (name + ".step")); }
+std::string product(const std::string& name) { return quoted(kStep / name / (name + ".step")); }
 
-class StepCli : public ct::CliHarness {
+class StepCli : public CliHarness {
  protected:
-  StepCli() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-relations", "step-cli") {}
+  StepCli() : CliHarness(tool("asm-relations"), "step-cli") {}
 
   /// asm-sequence on work/`arguments`, in the work folder; its exit code.
-  int sequence(const std::string& arguments) const {
-    const fs::path binary = fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-sequence";
-    return WEXITSTATUS(std::system(("cd " + ct::quoted(root_ / "work") + " && " + ct::quoted(binary) + " " + arguments + " 2> /dev/null").c_str()));
-  }
+  int sequence(const std::string& arguments) const { return run(tool("asm-sequence"), arguments).exit_code; }
 
   /// Triangles over all parts, from `asm-relations INPUT --inspect --json` with `options`.
   int triangles(const std::string& input, const std::string& options) const {
-    const ct::Result r = run(input + " --inspect --json " + options);
+    const Result r = run(input + " --inspect --json " + options);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     const auto inspect = nlohmann::json::parse(r.out);
     int n = 0;
@@ -42,10 +38,10 @@ class StepCli : public ct::CliHarness {
 };
 
 TEST_F(StepCli, RodBracketsGoThroughRelationsAndSequence) {
-  const ct::Result r = run(product("rod_brackets") + " -o relations.json");
+  const Result r = run(product("rod_brackets") + " -o relations.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr(": load: 4 parts, read in m"));
-  const auto relations = nlohmann::json::parse(ct::slurp(work("relations.json")));
+  const auto relations = nlohmann::json::parse(slurp(work("relations.json")));
   EXPECT_EQ(relations["unit"], "mm");
   std::vector<std::string> names;
   for (const auto& p : relations["parts"]) names.push_back(p["name"]);
@@ -54,7 +50,7 @@ TEST_F(StepCli, RodBracketsGoThroughRelationsAndSequence) {
   EXPECT_EQ(relations["matrices"]["contact"], nlohmann::json::parse("[[0,1,1,0],[1,0,0,1],[1,0,0,1],[0,1,1,0]]"));
 
   ASSERT_EQ(sequence("relations.json -o plan.json --trials 4 --generations 20 --seed 3"), 0);
-  const auto plan = nlohmann::json::parse(ct::slurp(work("plan.json")));
+  const auto plan = nlohmann::json::parse(slurp(work("plan.json")));
   EXPECT_TRUE(plan["available"].get<bool>());
   ASSERT_EQ(plan["order"].size(), 4U);
   EXPECT_EQ(plan["order"][0], "base_plate");
@@ -65,10 +61,10 @@ TEST_F(StepCli, RodBracketsGoThroughRelationsAndSequence) {
 }
 
 TEST_F(StepCli, FixtureProductIsAnalysedInItsInchUnit) {
-  const ct::Result r = run(product("fixture") + " -o relations.json --tolerance 0.01");
+  const Result r = run(product("fixture") + " -o relations.json --tolerance 0.01");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr(": load: 16 parts, read in in"));
-  const auto relations = nlohmann::json::parse(ct::slurp(work("relations.json")));
+  const auto relations = nlohmann::json::parse(slurp(work("relations.json")));
   EXPECT_NEAR(relations["tolerance"].get<double>(), 0.254, 1e-12);  // --tolerance is in the input's unit
   ASSERT_EQ(relations["parts"].size(), 16U);
   EXPECT_EQ(relations["parts"][2]["label"], "bolt");
@@ -83,14 +79,14 @@ TEST_F(StepCli, DeflectionRefinesTheTessellation) {
 
 TEST_F(StepCli, BadDeflectionIsRejectedBeforeReading) {
   for (const std::string value : {"abc", "0", "-1", "-0.1%", "%", "1e400"})
-    expect_bad_input(product("rod_brackets") + " --deflection " + ct::quoted(fs::path(value)), "--deflection must be a positive length");
+    expect_bad_input(product("rod_brackets") + " --deflection " + quoted(fs::path(value)), "--deflection must be a positive length");
   expect_bad_input(product("rod_brackets") + " --deflection 5%", "is over 1 % of the product's diagonal");
 }
 
 TEST_F(StepCli, BadStepInputIsOneLineAndExit2) {
   input("notes.step", "just some notes\n");
   expect_bad_input("notes.step -o relations.json", "notes.step: not a STEP file");
-  const std::string good = ct::slurp(kStep / "plate_bolts" / "plate_bolts.step");
+  const std::string good = slurp(kStep / "plate_bolts" / "plate_bolts.step");
   input("cut.step", good.substr(0, good.size() / 3));
   expect_bad_input("cut.step -o relations.json", "cut.step: truncated STEP file");
   input("empty.stp", "");
@@ -98,3 +94,4 @@ TEST_F(StepCli, BadStepInputIsOneLineAndExit2) {
 }
 
 }  // namespace
+}  // namespace asmplan::cli_testing

@@ -19,7 +19,6 @@
 namespace asmplan::sequencing {
 namespace {
 
-namespace fs = std::filesystem;
 using cli_testing::Result;
 using cli_testing::slurp;
 
@@ -28,7 +27,7 @@ using testing::sum_of;
 
 class SequenceCliOracle : public cli_testing::CliHarness {
  protected:
-  SequenceCliOracle() : CliHarness(fs::path(ASMPLAN_BINARY_DIR) / "apps" / "asm-sequence", "seq-oracle") {}
+  SequenceCliOracle() : CliHarness(cli_testing::tool("asm-sequence"), "seq-oracle") {}
 };
 
 TEST_F(SequenceCliOracle, PlanAndFrontAreTheEnumeratedOnesOfNineAndTenPartProducts) {
