@@ -42,9 +42,9 @@
 #include <map>
 #include <mutex>
 #include <numbers>
-#include <sstream>
 
 #include "geometry/errors.hpp"
+#include "geometry/json_fields.hpp"
 #include "geometry/step_faces.hpp"
 #include "geometry/surface_transform.hpp"
 #include "geometry/units.hpp"
@@ -54,13 +54,6 @@ namespace asmplan::geometry {
 namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) { throw MeshError(file.string() + ": " + what); }
-
-std::string shortest(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
 
 /// OCCT prints transfer statistics and warnings on stdout; asmplan reports through its own errors.
 void silence_occt() {

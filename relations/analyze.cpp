@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "geometry/errors.hpp"
+#include "geometry/json_fields.hpp"
 #include "relations/classification.hpp"
 #include "relations/contacts.hpp"
 #include "relations/kinematics.hpp"
@@ -18,12 +18,7 @@ namespace asmplan::relations {
 
 namespace {
 
-/// A double as the user would write it (0, -1, nan, 1e-05), for messages.
-std::string shortest(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
+using geometry::shortest;
 
 // SPEC 3.3: the uniform part of the removal candidates has at least 200 directions.
 constexpr std::size_t kMinSphereDirections = 200;
