@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace asmplan::geometry {
 
@@ -23,6 +24,17 @@ bool sweep_misses_box(const Eigen::AlignedBox3d& fixed, const Eigen::AlignedBox3
     if (moving_lo > fixed_mid + fixed_half || moving_hi < fixed_mid - fixed_half) return true;
   }
   return false;
+}
+
+double clearing_length(const Eigen::AlignedBox3d& fixed, const Eigen::AlignedBox3d& moving, const Eigen::Vector3d& direction) {
+  double furthest = -std::numeric_limits<double>::infinity();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 8; ++c) {
+    const auto corner = static_cast<Eigen::AlignedBox3d::CornerType>(c);
+    furthest = std::max(furthest, direction.dot(fixed.corner(corner)));
+    nearest = std::min(nearest, direction.dot(moving.corner(corner)));
+  }
+  return furthest - nearest;
 }
 
 std::optional<std::pair<double, double>> clip_to_box(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -31,6 +30,7 @@ using geometry::Ray;
 using geometry::RayHit;
 using geometry::RayScene;
 using geometry::clip_to_box;
+using geometry::clearing_length;
 using geometry::sweep_misses_box;
 
 // Directions closer than this are one (SPEC 3.3 "deduplicated within a small angle"): small enough
@@ -376,15 +376,7 @@ bool sweep_free(const PartGeometry& reference, const PartGeometry& moving, const
   const Eigen::AlignedBox3d reference_box(reference.box.min().array() - tolerance,
                                           reference.box.max().array() + tolerance);
   const Eigen::AlignedBox3d moving_box(moving.box.min().array() - tolerance, moving.box.max().array() + tolerance);
-  // Travel until the moving box lies wholly beyond the reference box along the direction.
-  double length = -std::numeric_limits<double>::infinity();
-  double moving_min = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < 8; ++c) {
-    const auto corner = static_cast<Eigen::AlignedBox3d::CornerType>(c);
-    length = std::max(length, direction.dot(reference_box.corner(corner)));
-    moving_min = std::min(moving_min, direction.dot(moving_box.corner(corner)));
-  }
-  length -= moving_min;
+  const double length = clearing_length(reference_box, moving_box, direction);
   if (length <= 0.0 || sweep_misses_box(reference_box, moving_box, direction, length)) return true;
 
   std::vector<const ThreadZone*> active;

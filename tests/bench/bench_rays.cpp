@@ -56,6 +56,7 @@ using asmplan::geometry::Mesh;
 using asmplan::geometry::Ray;
 using asmplan::geometry::RayHit;
 using asmplan::geometry::RayScene;
+using asmplan::geometry::clearing_length;
 using asmplan::geometry::sweep_misses_box;
 using Eigen::Vector3d;
 
@@ -340,15 +341,7 @@ struct Chainsaw {
         const Eigen::AlignedBox3d moving_box = asmplan::geometry::bounding_box(parts[k].mesh);
         bool reached = false;
         for (const Vector3d& d : directions) {
-          // Travel until k's box lies wholly beyond i's box along d.
-          double length = -std::numeric_limits<double>::infinity();
-          double moving_min = std::numeric_limits<double>::infinity();
-          for (int c = 0; c < 8; ++c) {
-            const auto corner = static_cast<Eigen::AlignedBox3d::CornerType>(c);
-            length = std::max(length, d.dot(ref_box.corner(corner)));
-            moving_min = std::min(moving_min, d.dot(moving_box.corner(corner)));
-          }
-          length -= moving_min;
+          const double length = clearing_length(ref_box, moving_box, d);
           if (length <= 1e-3 || sweep_misses_box(ref_box, moving_box, d, length)) continue;
           reached = true;
           for (const Vector3d& v : parts[k].mesh.vertices) ref.rays.push_back({v, d, 1e-3, length});

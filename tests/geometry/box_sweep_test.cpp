@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace asmplan::geometry {
 namespace {
 
@@ -28,6 +30,17 @@ TEST(BoxSweep, DiagonalPassSeparatedOnlyByACrossAxis) {
 
 TEST(BoxSweep, OverlappingBoxesAlwaysTouch) {
   EXPECT_FALSE(sweep_misses_box(kFixed, kFixed, Eigen::Vector3d::UnitX(), 0.0));
+}
+
+TEST(BoxSweep, ClearingLengthTakesTheMovingBoxWhollyBeyond) {
+  // kMoving (x in 3..4) leftwards clears kFixed (x in 0..1) when its right face reaches x = 0: 4;
+  // rightwards it is beyond already, by its gap of 2.
+  EXPECT_DOUBLE_EQ(clearing_length(kFixed, kMoving, -Eigen::Vector3d::UnitX()), 4.0);
+  EXPECT_DOUBLE_EQ(clearing_length(kFixed, kMoving, Eigen::Vector3d::UnitX()), -2.0);
+  // Diagonally out of a 10 mm cube: the unit cube kFixed, inside it at the origin, travels until its
+  // nearest corner (the origin) passes the cube's far corner (10, 10, 10): 30 / sqrt(3).
+  const Eigen::AlignedBox3d cube(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(10.0));
+  EXPECT_NEAR(clearing_length(cube, kFixed, Eigen::Vector3d::Ones().normalized()), 30.0 / std::sqrt(3.0), 1e-12);
 }
 
 TEST(BoxSweep, ClipKeepsThePartOfTheSegmentInsideTheBox) {
