@@ -58,6 +58,18 @@ std::string index_problem(const std::string& where, std::int64_t index, std::uin
          " vertices are declared";
 }
 
+/// What is wrong with the text `item` as a vertex index of face `face` of a `format` (PLY, OFF)
+/// file of `vertices` vertices: not an integer, or out of range; nullopt when it is a valid index.
+std::optional<std::string> index_text_problem(std::string_view format, std::uint64_t face, std::string_view item,
+                                              std::uint64_t vertices) {
+  const auto index = to_integer(item);
+  if (!index)
+    return std::string(format) + " face " + std::to_string(face) + ": vertex index '" + std::string(item) + "' is not an integer";
+  if (*index < 0 || static_cast<std::uint64_t>(*index) >= vertices)
+    return index_problem(std::string(format) + " face " + std::to_string(face), *index, vertices);
+  return std::nullopt;
+}
+
 // ---- PLY (Greg Turk's format, as http://paulbourke.net/dataformats/ply/ describes it) ----
 
 struct PlyProperty {
@@ -208,10 +220,7 @@ std::optional<std::string> check_ply_ascii(const PlyHeader& header, std::string_
           const std::string_view item = tokens.next();
           if (item.empty()) return declared_phrase(element, e);
           if (!is_face_list(element, property)) continue;
-          const auto index = to_integer(item);
-          if (!index) return "PLY face " + std::to_string(e) + ": vertex index '" + std::string(item) + "' is not an integer";
-          if (*index < 0 || static_cast<std::uint64_t>(*index) >= vertices)
-            return index_problem("PLY face " + std::to_string(e), *index, vertices);
+          if (auto problem = index_text_problem("PLY", e, item, vertices)) return problem;
         }
       }
     }
@@ -339,10 +348,7 @@ std::optional<std::string> check_off(std::string_view content) {
     for (std::uint64_t c = 0; c < *corners; ++c) {
       const std::string_view item = tokens.next();
       if (item.empty()) return "OFF face " + std::to_string(f) + " declares " + std::to_string(*corners) + " corners but lists " + std::to_string(c);
-      const auto index = to_integer(item);
-      if (!index) return "OFF face " + std::to_string(f) + ": vertex index '" + std::string(item) + "' is not an integer";
-      if (*index < 0 || static_cast<std::uint64_t>(*index) >= vertices)
-        return index_problem("OFF face " + std::to_string(f), *index, vertices);
+      if (auto problem = index_text_problem("OFF", f, item, vertices)) return problem;
     }
   }
   return std::nullopt;

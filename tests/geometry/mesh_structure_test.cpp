@@ -77,6 +77,12 @@ TEST(MeshStructure, FaceIndicesNameDeclaredVertices) {
   EXPECT_EQ(ply(binary_tetra(false, 4)), "PLY face 3 uses vertex index 4 but only 4 vertices are declared");
   EXPECT_EQ(ply(binary_tetra(true, -2)), "PLY face 3 uses vertex index -2 but only 4 vertices are declared");
   EXPECT_EQ(off(std::string("OFF\n4 1 0\n") + kVertices + "3 0 1 4\n"), "OFF face 0 uses vertex index 4 but only 4 vertices are declared");
+  // Text files: the index is named as written when it is out of range or no integer at all.
+  EXPECT_EQ(ply(ply_header("ascii", 4, 4) + kVertices + "3 0 2 1\n3 0 1 3\n3 0 3 -1\n3 1 2 3\n"),
+            "PLY face 2 uses vertex index -1 but only 4 vertices are declared");
+  EXPECT_EQ(ply(ply_header("ascii", 4, 4) + kVertices + "3 0 2 1\n3 0 1 x\n3 0 3 2\n3 1 2 3\n"),
+            "PLY face 1: vertex index 'x' is not an integer");
+  EXPECT_EQ(off(std::string("OFF\n4 1 0\n") + kVertices + "3 0 1 2.5\n"), "OFF face 0: vertex index '2.5' is not an integer");
 }
 
 TEST(MeshStructure, MalformedHeadersAreNamed) {
