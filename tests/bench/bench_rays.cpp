@@ -172,6 +172,18 @@ void report(benchmark::State& state, std::size_t rays, std::size_t hits) {
   state.counters["hits"] = static_cast<double>(hits);
 }
 
+/// Times passes over `queries`, one query at a time; the sum of `count(query)` (a hit: 1) over a pass.
+template <typename Queries, typename Count>
+std::size_t timed_sum(benchmark::State& state, const Queries& queries, Count count) {
+  std::size_t total = 0;
+  for (auto _ : state) {
+    total = 0;
+    for (const auto& query : queries) total += count(query);
+    benchmark::DoNotOptimize(total);
+  }
+  return total;
+}
+
 // ---- Embree through RayScene ------------------------------------------------------------------
 
 void embree_any_hits_batched(benchmark::State& state, Set set) {
@@ -186,13 +198,7 @@ void embree_any_hits_batched(benchmark::State& state, Set set) {
 
 void embree_any_hit_single(benchmark::State& state, Set set) {
   const auto& rays = rays_of(set).rays;
-  std::size_t hits = 0;
-  for (auto _ : state) {
-    hits = 0;
-    for (const Ray& r : rays) hits += fixture().scene.any_hit(r) ? 1 : 0;
-    benchmark::DoNotOptimize(hits);
-  }
-  report(state, rays.size(), hits);
+  report(state, rays.size(), timed_sum(state, rays, [](const Ray& r) { return fixture().scene.any_hit(r); }));
 }
 
 void embree_closest_hits_batched(benchmark::State& state, Set set) {
@@ -209,13 +215,7 @@ void embree_closest_hits_batched(benchmark::State& state, Set set) {
 
 void embree_closest_hit_single(benchmark::State& state, Set set) {
   const auto& rays = rays_of(set).rays;
-  std::size_t hits = 0;
-  for (auto _ : state) {
-    hits = 0;
-    for (const Ray& r : rays) hits += fixture().scene.closest_hit(r).hit ? 1 : 0;
-    benchmark::DoNotOptimize(hits);
-  }
-  report(state, rays.size(), hits);
+  report(state, rays.size(), timed_sum(state, rays, [](const Ray& r) { return fixture().scene.closest_hit(r).hit; }));
 }
 
 // Batched any-hit over both cores (TBB), chunks of 1024 rays.
@@ -241,13 +241,7 @@ bool cgal_any(const std::variant<K::Segment_3, K::Ray_3>& query) {
 
 void cgal_do_intersect(benchmark::State& state, Set set) {
   const auto& queries = rays_of(set).cgal_any;
-  std::size_t hits = 0;
-  for (auto _ : state) {
-    hits = 0;
-    for (const auto& q : queries) hits += cgal_any(q) ? 1 : 0;
-    benchmark::DoNotOptimize(hits);
-  }
-  report(state, queries.size(), hits);
+  report(state, queries.size(), timed_sum(state, queries, cgal_any));
 }
 
 // first_intersection takes rays only; a hit beyond t_far is a miss for the segment.
@@ -472,27 +466,16 @@ void embree_any_hits_batched_chainsaw(benchmark::State& state) {
 }
 
 void embree_any_hit_single_chainsaw(benchmark::State& state) {
-  const Chainsaw& c = chainsaw();
-  std::size_t hits = 0;
-  for (auto _ : state) {
-    hits = 0;
-    for (const ReferenceRays& ref : c.references)
-      for (const Ray& r : ref.rays) hits += ref.scene->any_hit(r) ? 1 : 0;
-    benchmark::DoNotOptimize(hits);
-  }
-  chainsaw_check(state, hits);
+  chainsaw_check(state, timed_sum(state, chainsaw().references, [](const ReferenceRays& ref) {
+    return static_cast<std::size_t>(std::count_if(ref.rays.begin(), ref.rays.end(), [&ref](const Ray& r) { return ref.scene->any_hit(r); }));
+  }));
 }
 
 void cgal_do_intersect_chainsaw(benchmark::State& state) {
-  const Chainsaw& c = chainsaw();
-  std::size_t hits = 0;
-  for (auto _ : state) {
-    hits = 0;
-    for (const ReferenceRays& ref : c.references)
-      for (const K::Segment_3& q : ref.segments) hits += ref.tree->do_intersect(q) ? 1 : 0;
-    benchmark::DoNotOptimize(hits);
-  }
-  chainsaw_check(state, hits);
+  chainsaw_check(state, timed_sum(state, chainsaw().references, [](const ReferenceRays& ref) {
+    return static_cast<std::size_t>(std::count_if(ref.segments.begin(), ref.segments.end(),
+                                                  [&ref](const K::Segment_3& q) { return ref.tree->do_intersect(q); }));
+  }));
 }
 
 BENCHMARK_CAPTURE(embree_any_hits_batched, sweep, Set::sweep)->Unit(benchmark::kMillisecond);
