@@ -239,13 +239,14 @@ ParetoFront parse_pareto_csv(const std::string& text, const std::string& source)
   return front;
 }
 
-ReportInputs read_report_inputs(const fs::path& dir, const std::optional<fs::path>& assembly) {
+ReportInputs read_report_inputs(const fs::path& dir, const std::optional<fs::path>& assembly,
+                                const std::optional<std::string>& unit) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": not a folder");
   const PendingFiles none;
   ReportInputs inputs = read_folder(dir, Folder(dir, none));
   if (assembly) {
-    inputs.assembly = geometry::load_assembly(*assembly);
+    inputs.assembly = geometry::load_assembly(*assembly, geometry::LoadOptions{unit, {}});
     if (inputs.relations) check_assembly_parts(*inputs.assembly, *inputs.relations, *assembly);
   }
   return inputs;

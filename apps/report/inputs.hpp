@@ -54,10 +54,12 @@ struct ReportInputs {
 };
 
 /** Reads whatever of relations.json, plan.json, pareto.csv, grasps.json and policy files `dir`
- *  holds, and the assembly from `assembly` when given. Checks that plan, Pareto front and
+ *  holds, and the assembly from `assembly` when given (read in `unit` when given, as --unit of the
+ *  other tools). Checks that plan, Pareto front and
  *  assembly name the parts of relations.json.
  *  @throws InputError: `dir` not a folder, a present file malformed (names file and field). */
-ReportInputs read_report_inputs(const std::filesystem::path& dir, const std::optional<std::filesystem::path>& assembly);
+ReportInputs read_report_inputs(const std::filesystem::path& dir, const std::optional<std::filesystem::path>& assembly,
+                                const std::optional<std::string>& unit = std::nullopt);
 
 /// Files a run is about to write into the folder, by file name: read in place of the folder's
 /// files of that name (the folder need not exist yet).
