@@ -121,10 +121,11 @@ std::vector<std::string> pareto_svgs(const ParetoFront& front, const std::option
 }
 
 std::string rate_bars_svg(const RateComparison& comparison) {
-  constexpr double kBar = 44.0, kGap = 22.0;
+  // kTop leaves room for the rate written above a full bar.
+  constexpr double kBar = 44.0, kGap = 22.0, kTop = 22.0;
   const double plot_width = static_cast<double>(comparison.names.size()) * (kBar + kGap) + kGap;
-  const double width = kMargin + plot_width + 12.0, height = kPlotSize + 10.0 + kMargin;
-  auto py = [](double rate) { return 10.0 + (1.0 - rate) * kPlotSize; };
+  const double width = kMargin + plot_width + 12.0, height = kPlotSize + kTop + kMargin;
+  auto py = [](double rate) { return kTop + (1.0 - rate) * kPlotSize; };
   std::ostringstream svg;
   svg << "<svg class=\"rate-plot\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << width << ' ' << height
       << "\" width=\"" << width << "\" height=\"" << height << "\" role=\"img\">\n";
@@ -134,8 +135,8 @@ std::string rate_bars_svg(const RateComparison& comparison) {
         << "\" stroke=\"#ddd\"/>\n<text x=\"" << kMargin - 4.0 << "\" y=\"" << py(rate) + 3.0
         << "\" font-size=\"10\" text-anchor=\"end\">" << 25 * t << " %</text>\n";
   }
-  svg << "<rect x=\"" << kMargin << "\" y=\"10\" width=\"" << plot_width << "\" height=\"" << kPlotSize
-      << "\" fill=\"none\" stroke=\"#444\"/>\n<text transform=\"translate(12," << 10.0 + kPlotSize / 2.0
+  svg << "<rect x=\"" << kMargin << "\" y=\"" << kTop << "\" width=\"" << plot_width << "\" height=\"" << kPlotSize
+      << "\" fill=\"none\" stroke=\"#444\"/>\n<text transform=\"translate(12," << kTop + kPlotSize / 2.0
       << ") rotate(-90)\" font-size=\"12\" text-anchor=\"middle\">available rate</text>\n";
   for (std::size_t r = 0; r < comparison.names.size(); ++r) {
     const double x = kMargin + kGap + static_cast<double>(r) * (kBar + kGap), rate = comparison.rates[r];
@@ -143,7 +144,7 @@ std::string rate_bars_svg(const RateComparison& comparison) {
         << py(0.0) - py(rate) << "\" fill=\"#1f77b4\"><title>" << escape(comparison.names[r]) << ": "
         << number(100.0 * rate, 4) << " % of " << comparison.trials[r] << " trials</title></rect>\n"
         << "<text x=\"" << x + kBar / 2.0 << "\" y=\"" << py(rate) - 4.0 << "\" font-size=\"11\" text-anchor=\"middle\">"
-        << number(100.0 * rate, 4) << " %</text>\n<text x=\"" << x + kBar / 2.0 << "\" y=\"" << 10.0 + kPlotSize + 16.0
+        << number(100.0 * rate, 4) << " %</text>\n<text x=\"" << x + kBar / 2.0 << "\" y=\"" << kTop + kPlotSize + 16.0
         << "\" font-size=\"12\" text-anchor=\"middle\">" << escape(comparison.names[r]) << "</text>\n";
   }
   svg << "</svg>";

@@ -347,9 +347,9 @@ TEST(ReportPlots, RateBarsOnePerRowHeightByRate) {
   std::size_t bars = 0;
   for (std::size_t at = svg.find("<rect class=\"bar\""); at != std::string::npos; at = svg.find("<rect class=\"bar\"", at + 1)) ++bars;
   EXPECT_EQ(bars, 2U);
-  // The 260-unit axis: 100 % fills it from y = 10, 25 % is 65 units high from y = 10 + 195.
-  EXPECT_THAT(svg, ::testing::HasSubstr("y=\"10\" width=\"44\" height=\"260\""));
-  EXPECT_THAT(svg, ::testing::HasSubstr("y=\"205\" width=\"44\" height=\"65\""));
+  // The 260-unit axis: 100 % fills it from y = 22, 25 % is 65 units high from y = 22 + 195.
+  EXPECT_THAT(svg, ::testing::HasSubstr("y=\"22\" width=\"44\" height=\"260\""));
+  EXPECT_THAT(svg, ::testing::HasSubstr("y=\"217\" width=\"44\" height=\"65\""));
   EXPECT_THAT(svg, ::testing::HasSubstr("<title>mopso: 25 % of 20 trials</title>"));
   EXPECT_THROW((void)parse_comparison(nlohmann::json::parse(R"({"rows": [{"name": "a", "available_rate": 0.5}]})"), "c.json"),
                InputError);
