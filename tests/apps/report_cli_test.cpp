@@ -250,6 +250,9 @@ std::string browser_dom(const fs::path& page, const fs::path& profile) {
 
 TEST_F(ReportCli, BrowserLoadsEveryPictureThe3dViewAndTheSlider) {
   const fs::path dir = outputs_without("out", {});
+  // A real policy (asm-motion plan), so the tool-path picture over the scene is loaded too.
+  ASSERT_EQ(shell(sh(tool("asm-motion")) + " plan " + sh(chainsaw_assembly()) + " --part P8 --planner rrtconnect "
+                  "--time-limit 5 -o " + sh(dir / "policy_P8.json") + " >/dev/null 2>&1"), 0);
   ASSERT_EQ(run(sh(dir) + " --input " + sh(chainsaw_assembly())).exit_code, 0);
   const std::string dom = browser_dom(dir / "report.html", work("profile"));
   std::smatch match;
@@ -263,7 +266,8 @@ TEST_F(ReportCli, BrowserLoadsEveryPictureThe3dViewAndTheSlider) {
       text.replace(at, entity.size(), character);
   const auto self = nlohmann::json::parse(text);
   EXPECT_TRUE(self["errors"].empty()) << self["errors"].dump();
-  ASSERT_EQ(self["pictures"].size(), 16U);
+  ASSERT_EQ(self["pictures"].size(), 17U) << "2 overview, 14 steps, 1 tool-path picture";
+  EXPECT_EQ(self["pictures"][16]["id"], "tool-paths-policy_P8");
   for (const auto& picture : self["pictures"]) {
     EXPECT_TRUE(picture["decoded"].get<bool>()) << picture.dump();
     EXPECT_EQ(picture["width"], picture["expected"][0]) << picture.dump();
