@@ -185,6 +185,12 @@ TEST_F(ReportCli, ComparisonRowsAreEachAlgorithmRunWithTheSameOptions) {
   EXPECT_EQ(comparison["rows"][2]["available_rate"], mopso_plan["available_rate"]);
   EXPECT_EQ(comparison["rows"][2]["population"], mopso_plan["population"]);
   EXPECT_NE(comparison["rows"][2]["available_rate"], comparison["rows"][0]["available_rate"]);
+  // The comparison file is one more output of the set: refused before any work when it is -o's too.
+  const fs::path same = work("same.json");
+  EXPECT_EQ(shell(sh(tool("asm-sequence")) + " " + sh(chainsaw_outputs() / "relations.json") + " -o " + sh(same) +
+                  " --compare-algorithms " + sh(same) + " --trials 2 2>" + sh(work("err.txt"))), 2);
+  EXPECT_THAT(slurp(work("err.txt")), HasSubstr("--compare-algorithms: cannot write"));
+  EXPECT_FALSE(fs::exists(same));
 }
 
 TEST_F(ReportCli, AsmPlanWritesThePageAsmReportMakesOfItsFolder) {
