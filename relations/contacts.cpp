@@ -143,17 +143,23 @@ std::optional<TriangleContact> triangle_contact(const Mesh& ma, const Vec3& na, 
 }
 
 /// Boxes in (position, normal) space: two triangles can only be in contact when their boxes
-/// overlap in position (each grown by eps / 2) and their normals are opposed, which in the lifted
-/// coordinates (n for the reference, -n for the moving part, each grown by sin(angle / 2)) is an
-/// overlap too; so the sweep never reports the many near but non-opposed pairs (fans of caps,
-/// perpendicular walls).
+/// overlap in position and their normals are opposed, which in the lifted coordinates (n for the
+/// reference, -n for the moving part, each grown by sin(angle / 2)) is an overlap too; so the sweep
+/// never reports the many near but non-opposed pairs (fans of caps, perpendicular walls).
+/// Position: triangle_contact keeps the points of the moving triangle at heights within eps along
+/// the reference normal n above the reference triangle, so only the reference box grows, by
+/// eps |n_i| along axis i (the box of the triangle swept over [-eps, eps] n), plus a rounding margin.
+/// Not eps along every axis: two finely tessellated surfaces nearly tangent over a wide area (two
+/// spheres, issue 12) would pair every triangle with all within eps sideways, quadratic in the
+/// triangle count, where the swept box pairs it with the few above it.
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 6, int>;
 
 /// Boxes of the non-degenerate triangles of `mesh` that meet `region`, leaving out those of the
-/// cylinders flagged in `explained` (their contact is a cylinder patch, not facets). `flip`: lift
-/// -n instead of n.
+/// cylinders flagged in `explained` (their contact is a cylinder patch, not facets), each grown by
+/// `slab` |n_i| + `margin` along axis i. `flip`: lift -n instead of n.
 std::vector<Box> triangle_boxes(const Mesh& mesh, const MeshSurface& surface, const std::vector<char>& explained,
-                                const Eigen::AlignedBox3d& region, double grow, double normal_grow, bool flip) {
+                                const Eigen::AlignedBox3d& region, double slab, double margin, double normal_grow,
+                                bool flip) {
   std::vector<Box> boxes;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const int cylinder = surface.cylinder_of[t];
@@ -165,6 +171,7 @@ std::vector<Box> triangle_boxes(const Mesh& mesh, const MeshSurface& surface, co
     const Vec3 n = flip ? Vec3(-surface.normals[t]) : surface.normals[t];
     double lo[6], hi[6];
     for (int i = 0; i < 3; ++i) {
+      const double grow = slab * std::abs(n[i]) + margin;
       lo[i] = box.min()[i] - grow;
       hi[i] = box.max()[i] + grow;
       lo[i + 3] = n[i] - normal_grow;
@@ -392,8 +399,9 @@ class PairAnalysis {
     const double min_area = 1e-6 * eps_ * eps_;
     // |n_a + n_b| = 2 sin(theta / 2) for normals theta from opposed: per coordinate at most that.
     const double normal_grow = std::sin(0.5 * std::acos(cos_tol_));
-    std::vector<Box> boxes_a = triangle_boxes(ma_, sa_, explained_a_, grown(bbox_b_, eps_), 0.5 * eps_, normal_grow, false);
-    std::vector<Box> boxes_b = triangle_boxes(mb_, sb_, explained_b_, grown(bbox_a_, eps_), 0.5 * eps_, normal_grow, true);
+    const double margin = 1e-3 * eps_;
+    std::vector<Box> boxes_a = triangle_boxes(ma_, sa_, explained_a_, grown(bbox_b_, eps_), eps_, margin, normal_grow, false);
+    std::vector<Box> boxes_b = triangle_boxes(mb_, sb_, explained_b_, grown(bbox_a_, eps_), 0.0, margin, normal_grow, true);
     std::vector<std::pair<int, int>> candidates;
     CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
                              [&](const Box& a, const Box& b) { candidates.emplace_back(a.info(), b.info()); });
