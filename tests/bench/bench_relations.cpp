@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -109,9 +110,17 @@ void StepFixture(benchmark::State& state) {
   state.counters["threads"] = static_cast<double>(state.range(0));
 }
 
+/// CPU seconds used so far by the calling thread.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 /// Issue 12 scale: two UV spheres (r 50 mm, about `triangles` each) touching at one point, the
 /// contact stage (surface analysis, contact search, interference) alone. Near-linear growth is
-/// the target: 1M triangles in < 10 s on 2 cores (docs/performance.md: contact stage scale).
+/// the target: 1M triangles in < 10 s on 2 cores (docs/performance.md: contact stage scale),
+/// checked (the exit status) as process CPU time within twice that, like the targets above.
 /// Check (fails the run): the pair is found in contact or, being a point contact, not; either
 /// way no interference (the spheres do not overlap).
 void SpheresInContact(benchmark::State& state) {
@@ -127,8 +136,11 @@ void SpheresInContact(benchmark::State& state) {
     a.parts.push_back(std::move(p));
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+  double main_thread_cpu = 0.0;
   for (auto _ : state) {
+    const double start = thread_cpu_seconds();
     const relations::ContactResult result = relations::find_contacts(a);
+    main_thread_cpu += thread_cpu_seconds() - start;
     for (const auto& f : result.findings)
       if (f.kind == "interference") {
         std::fprintf(stderr, "bench_relations: check failed: SpheresInContact: %s\n", f.message.c_str());
@@ -136,6 +148,9 @@ void SpheresInContact(benchmark::State& state) {
       }
   }
   state.counters["triangles_per_part"] = static_cast<double>(a.parts[0].mesh.triangles.size());
+  // The calling thread's share: one sphere's surface analysis and the pair, the critical path when
+  // the other sphere's analysis runs on the second core.
+  state.counters["main_thread_cpu_s"] = main_thread_cpu / static_cast<double>(state.iterations());
 }
 
 /// The console output, plus each benchmark's CPU seconds per iteration for the checks.
@@ -165,7 +180,13 @@ class CheckingReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
-BENCHMARK(SpheresInContact)->Arg(20000)->Arg(80000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(SpheresInContact)
+    ->Arg(20000)
+    ->Arg(80000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(1);
 // The rest of the growth curve only on request (minutes, too long for the quick mode of ctest):
 // ASMPLAN_BENCH_LARGE=1 bench_relations --benchmark_filter=Spheres
 [[maybe_unused]] const auto* const kLargeSpheres =
@@ -175,6 +196,7 @@ BENCHMARK(SpheresInContact)->Arg(20000)->Arg(80000)->Unit(benchmark::kMillisecon
               ->Arg(1000000)
               ->Unit(benchmark::kMillisecond)
               ->UseRealTime()
+              ->MeasureProcessCPUTime()
               ->Iterations(1)
         : nullptr;
 
@@ -200,5 +222,7 @@ int main(int argc, char** argv) {
   if (!asmplan::bench::run_benchmarks(argc, argv, &reporter)) return 1;
   const bool chainsaw = reporter.within("EndToEnd/chainsaw/process_time/real_time", 2 * 2.0, "chainsaw < 2 s on 2 cores");
   const bool step = reporter.within("StepFixture/2/process_time/real_time", 2 * 5.0, "STEP product < 5 s on 2 cores");
-  return chainsaw && step ? 0 : 1;
+  const bool spheres = reporter.within("SpheresInContact/1000000/iterations:1/process_time/real_time", 2 * 10.0,
+                                       "1M-triangle contact < 10 s on 2 cores");
+  return chainsaw && step && spheres ? 0 : 1;
 }
