@@ -3,6 +3,8 @@
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/box_intersection_d.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
@@ -400,18 +402,30 @@ class PairAnalysis {
     // |n_a + n_b| = 2 sin(theta / 2) for normals theta from opposed: per coordinate at most that.
     const double normal_grow = std::sin(0.5 * std::acos(cos_tol_));
     const double margin = 1e-3 * eps_;
-    std::vector<Box> boxes_a = triangle_boxes(ma_, sa_, explained_a_, grown(bbox_b_, eps_), eps_, margin, normal_grow, false);
-    std::vector<Box> boxes_b = triangle_boxes(mb_, sb_, explained_b_, grown(bbox_a_, eps_), 0.0, margin, normal_grow, true);
+    std::vector<Box> boxes_a, boxes_b;
+    tbb::parallel_invoke(
+        [&] { boxes_a = triangle_boxes(ma_, sa_, explained_a_, grown(bbox_b_, eps_), eps_, margin, normal_grow, false); },
+        [&] { boxes_b = triangle_boxes(mb_, sb_, explained_b_, grown(bbox_a_, eps_), 0.0, margin, normal_grow, true); });
     std::vector<std::pair<int, int>> candidates;
     CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
                              [&](const Box& a, const Box& b) { candidates.emplace_back(a.info(), b.info()); });
-    std::sort(candidates.begin(), candidates.end());  // box_intersection_d reports in no fixed order
+    // box_intersection_d reports in no fixed order; the pairs are distinct, so any sort gives one order.
+    tbb::parallel_sort(candidates.begin(), candidates.end());
+    // Clipped in fixed chunks on every core, concatenated in chunk order: the order of the serial
+    // loop whatever the thread count (1.4M pairs for two 1M-triangle spheres, issue 12).
+    constexpr std::size_t kChunk = 4096;
+    std::vector<std::vector<TriangleContact>> found((candidates.size() + kChunk - 1) / kChunk);
+    tbb::parallel_for(std::size_t{0}, found.size(), [&](std::size_t chunk) {
+      const std::size_t end = std::min(candidates.size(), (chunk + 1) * kChunk);
+      for (std::size_t i = chunk * kChunk; i < end; ++i) {
+        const auto [ta, tb] = candidates[i];
+        auto c = triangle_contact(ma_, sa_.normals[static_cast<std::size_t>(ta)], ta, mb_,
+                                  sb_.normals[static_cast<std::size_t>(tb)], tb, eps_, cos_tol_, min_area);
+        if (c) found[chunk].push_back(*c);
+      }
+    });
     std::vector<TriangleContact> out;
-    for (const auto& [ta, tb] : candidates) {
-      auto c = triangle_contact(ma_, sa_.normals[static_cast<std::size_t>(ta)], ta, mb_,
-                                sb_.normals[static_cast<std::size_t>(tb)], tb, eps_, cos_tol_, min_area);
-      if (c) out.push_back(*c);
-    }
+    for (const auto& piece : found) out.insert(out.end(), piece.begin(), piece.end());
     return out;
   }
 
