@@ -46,8 +46,8 @@ TEST_F(MpiRuns, SequenceOutputsEqualTheOneProcessRun) {
   const Result three = ranks(3, common + " --threads 2 -o plan3.json --pareto pareto3.csv");
   ASSERT_EQ(three.exit_code, 0) << three.err;
   expect_same({"plan.json", "pareto.csv"}, {"plan3.json", "pareto3.csv"});
-  // Only the root reports: one progress line per 5 %, not one per rank.
-  EXPECT_EQ(std::count(three.err.begin(), three.err.end(), '\n'), 20) << three.err;
+  // Only the root reports: one progress line per 2 trials (5 % rounded up), not one per rank.
+  EXPECT_EQ(std::count(three.err.begin(), three.err.end(), '\n'), 15) << three.err;
 }
 
 TEST_F(MpiRuns, SequenceCheckpointOfOneProcessResumesUnderThreeRanks) {
