@@ -88,3 +88,13 @@ target_compile_definitions(bench_render PRIVATE ASMPLAN_BINARY_DIR="${PROJECT_BI
 add_dependencies(bench_render asmplan_generated_datasets)
 add_test(NAME bench_quick.render COMMAND bench_render --benchmark_min_time=0.05)
 set_tests_properties(bench_quick.render PROPERTIES LABELS bench-quick RUN_SERIAL TRUE TIMEOUT 900)
+
+# asm-plan of a generated 40-part product under mpirun, 2 ranks x 1 thread against 1 rank x 1
+# thread (docs/performance.md: Beyond one machine); in `make bench` only (minutes of planning).
+if(ASMPLAN_MPI AND TARGET asm-plan)
+  add_executable(bench_mpi bench_mpi.cpp)
+  target_include_directories(bench_mpi PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(bench_mpi PRIVATE benchmark::benchmark asmplan_warnings)
+  target_compile_definitions(bench_mpi PRIVATE ASMPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}" ASMPLAN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(bench_mpi asm-plan)
+endif()
