@@ -1,6 +1,6 @@
 add_library(asmplan_cli STATIC ${CMAKE_CURRENT_SOURCE_DIR}/cli.cpp)
 target_include_directories(asmplan_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(asmplan_cli PUBLIC CLI11::CLI11 PRIVATE asmplan_warnings)
+target_link_libraries(asmplan_cli PUBLIC CLI11::CLI11 PRIVATE asmplan_parallel asmplan_warnings)
 
 add_executable(asm-relations asm_relations.cpp)
 target_link_libraries(asm-relations PRIVATE asmplan_cli asmplan_relations asmplan_geometry

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "geometry/errors.hpp"
+#include "parallel/jobs.hpp"
 
 namespace asmplan::cli {
 
@@ -21,10 +22,11 @@ int run(const std::string& tool, const std::function<int()>& body) {
   try {
     return body();
   } catch (const CLI::ParseError& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
+    // Under mpirun every rank meets the same bad input: one line from rank 0, exit 2 on all.
+    if (parallel::is_root()) std::cerr << tool << ": error: " << e.what() << "\n";
     return 2;
   } catch (const InputError& e) {
-    std::cerr << tool << ": error: " << e.what() << "\n";
+    if (parallel::is_root()) std::cerr << tool << ": error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << tool << ": internal error: " << e.what() << "\n";
@@ -37,7 +39,7 @@ bool parse(CLI::App& app, int argc, char** argv) {
     app.parse(argc, argv);
     return true;
   } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
+    if (parallel::is_root()) std::cout << app.help();
     return false;
   }
 }

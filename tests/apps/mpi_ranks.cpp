@@ -92,7 +92,9 @@ TEST_F(MpiRuns, PlanOutputsEqualTheOneProcessRun) {
 TEST_F(MpiRuns, BadInputExitsTwoOnEveryRank) {
   const Result r = ranks(2, tool("asm-sequence") + " missing.json --trials 4");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_THAT(r.err, ::testing::HasSubstr("asm-sequence: error: "));
+  EXPECT_THAT(r.err, ::testing::StartsWith("asm-sequence: error: "));
+  // One line from rank 0 (mpirun adds its own notice of the exit code after it).
+  EXPECT_EQ(r.err.find("asm-sequence: error: ", 1), std::string::npos) << r.err;
 }
 
 }  // namespace
