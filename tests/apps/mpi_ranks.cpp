@@ -46,8 +46,8 @@ TEST_F(MpiRuns, SequenceOutputsEqualTheOneProcessRun) {
   const Result three = ranks(3, common + " --threads 2 -o plan3.json --pareto pareto3.csv");
   ASSERT_EQ(three.exit_code, 0) << three.err;
   expect_same({"plan.json", "pareto.csv"}, {"plan3.json", "pareto3.csv"});
-  // Only the root reports: one progress line per 5 %, not one per rank.
-  EXPECT_EQ(std::count(three.err.begin(), three.err.end(), '\n'), 20) << three.err;
+  // Only the root reports: one progress line per 2 trials (5 % rounded up), not one per rank.
+  EXPECT_EQ(std::count(three.err.begin(), three.err.end(), '\n'), 15) << three.err;
 }
 
 TEST_F(MpiRuns, SequenceCheckpointOfOneProcessResumesUnderThreeRanks) {
@@ -92,7 +92,9 @@ TEST_F(MpiRuns, PlanOutputsEqualTheOneProcessRun) {
 TEST_F(MpiRuns, BadInputExitsTwoOnEveryRank) {
   const Result r = ranks(2, tool("asm-sequence") + " missing.json --trials 4");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_THAT(r.err, ::testing::HasSubstr("asm-sequence: error: "));
+  EXPECT_THAT(r.err, ::testing::StartsWith("asm-sequence: error: "));
+  // One line from rank 0 (mpirun adds its own notice of the exit code after it).
+  EXPECT_EQ(r.err.find("asm-sequence: error: ", 1), std::string::npos) << r.err;
 }
 
 }  // namespace
