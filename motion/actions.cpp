@@ -91,6 +91,7 @@ double distance_to_exit(const Eigen::AlignedBox3d& box, const Vector3d& p, const
 struct ParticleEnd {
   ActionStatus status = ActionStatus::ok;
   Isometry3d T = Isometry3d::Identity();
+  bool yielded = false;  ///< a connect that went on along an inclined contact (compliance)
 };
 
 /// Moves along T0 -> T1 until the first contact; whether it stopped in contact.
@@ -98,24 +99,6 @@ bool move_until_contact(const ActionContext& c, const Isometry3d& T0, const Isom
   const Sweep s = c.world->first_contact(*c.body, T0, T1);
   end = s.hit ? interpolate(T0, T1, s.t_stop) : T1;
   return s.hit;
-}
-
-ParticleEnd connect_particle(const ActionContext& c, const Particle& p, const Displacement& d, bool guarded) {
-  ParticleEnd out;
-  Isometry3d T1 = p.T_WB;
-  T1.translation() += d.dp;
-  T1.linear() = d.dR * p.T_WB.linear();
-  if (move_until_contact(c, p.T_WB, T1, out.T) || !guarded) return out;
-  if (d.dp.norm() < 1e-9) {
-    out.status = ActionStatus::no_motion;
-    return out;
-  }
-  const Vector3d u = d.dp.normalized();
-  const double length = distance_to_exit(c.workspace, out.T.translation(), u);
-  const Sweep s = c.world->first_contact(*c.body, out.T, u * length);
-  if (!s.hit) out.status = ActionStatus::no_contact;
-  out.T = translated(out.T, u * (length * s.t_stop));
-  return out;
 }
 
 /// The static normals of a pose's contacts, deduplicated within 1 degree, and their mean.
@@ -136,6 +119,24 @@ ContactNormals contact_normals(const ActionContext& c, const Isometry3d& T) {
   }
   if (n.mean.norm() > 1e-12) n.mean.normalize();
   return n;
+}
+
+/// The direction a pose is pushed back by its touching contacts (the pairs within eps_c / 4 of the
+/// closest, which a sweep stopped at), unit; zero when they push from all around (a shaft held by
+/// its bore: their normals' sum below half their count).
+Vector3d touching_normal(const ActionContext& c, const Isometry3d& T) {
+  thread_local std::vector<ContactPair> pairs;
+  c.world->contacts(*c.body, T, pairs);
+  double closest = std::numeric_limits<double>::infinity();
+  for (const ContactPair& pair : pairs) closest = std::min(closest, pair.distance);
+  Vector3d sum = Vector3d::Zero();
+  int count = 0;
+  for (const ContactPair& pair : pairs) {
+    if (pair.distance > closest + 0.25 * c.world->eps_c()) continue;
+    sum += pair.normal;
+    ++count;
+  }
+  return count > 0 && sum.norm() >= 0.5 * count ? Vector3d(sum.normalized()) : Vector3d::Zero();
 }
 
 /// dp with every component along the contact normals removed (Gram-Schmidt on the normals).
@@ -165,6 +166,126 @@ bool press(const ActionContext& c, const Isometry3d& T, const Vector3d& n, Isome
   if (!s.hit) return false;
   pressed = translated(T, d * s.t_stop);
   return true;
+}
+
+/// Compliance (a decision of this project, issue 9; SPEC 5.5 leaves it open, docs/architecture.md:
+/// compliant contact). The robot is impedance-controlled, as CERRT's and the report's are: a
+/// connect or guarded move blocked by a surface inclined to it (a chamfer, a hole's rim, a
+/// countersink) yields to the surface and goes on along it, the rest of the command projected onto
+/// the contact plane (the mean static normal), as a compliant arm pressed down a chamfer slides
+/// into the hole. A push inside the friction cone sticks (mu = 0.5 as in SPEC 5.2: the normal
+/// within atan(0.5) = 26.6 degrees of opposing the travel), as does a jam (no progress). The
+/// orientation is kept while yielding. A guarded move so ends at its first contact inside the
+/// friction cone (SPEC 5.5's "until contact").
+constexpr double kHeadOnAngle = 0.4636476090008061;  // atan(0.5)
+constexpr int kYieldSegments = 40;  ///< direct and yielding sweeps per action and particle
+constexpr double kNoProgress = 1e-4;  ///< mm: a sweep shorter than this is a jam
+
+/// Moves T's position toward `target` (orientation kept), yielding to contacts inclined to the
+/// commanded direction u (unit; the friction test is on the command, not on what is left of it
+/// after yielding: a peg sent down the bore is not stopped by its wall) by at most
+/// slide_step at a time before trying the direct way again (so a part slid along a plate drops
+/// into the countersink it passes); whether it was stopped (inside the friction cone, jammed, or
+/// out of segments) rather than reaching the target. `yielded` is set when it went along a contact.
+bool comply_toward(const ActionContext& c, Isometry3d& T, const Vector3d& target, const Vector3d& u, bool& yielded) {
+  for (int segment = 0; segment < kYieldSegments; ++segment) {
+    const Vector3d r = target - T.translation();
+    if (r.norm() < 1e-9) return false;
+    Vector3d d = r;
+    const Vector3d n = touching_normal(c, T);
+    const bool yielding = n.dot(r) < 0.0;
+    if (yielding) {
+      if (-n.dot(u) > std::cos(kHeadOnAngle)) return true;
+      d = r - r.dot(n) * n;
+      if (d.norm() > c.slide_step) d *= c.slide_step / d.norm();
+      // Start eps_c / 8 off the surface it yields to (a stop backs off along the travel only, which
+      // leaves a part that came in at an angle too close to slide along the new surface).
+      const Isometry3d off = translated(T, n * (c.world->eps_c() / 8));
+      if (!c.world->colliding(*c.body, off)) T = off;
+    }
+    const Sweep s = c.world->first_contact(*c.body, T, d);
+    T = translated(T, d * s.t_stop);
+    yielded = yielded || (yielding && d.norm() * s.t_stop > kNoProgress);
+    if (!s.hit && !yielding) return false;
+    if (s.hit && d.norm() * s.t_stop < kNoProgress) return true;
+  }
+  return true;
+}
+
+/// Settling (the same decision): a planar face of the moving body resting on a planar static face
+/// within kAlignAngle of flat is turned flat about its lowest corner, as a compliant wrist
+/// pressed onto a face turns the part until it lies flat (the report's Fig. 10: the motor "tilted
+/// until its face lies flat"). This is what localises orientation by contact; the pose is kept
+/// when the turned one would collide.
+constexpr double kAlignAngle = 5.0 * std::numbers::pi / 180.0;
+
+/// The moving facet `f` of link `link` at T: its outward normal and its vertex nearest the plane
+/// through `point` with normal `n` (W).
+struct FacetAtPose {
+  Vector3d normal = Vector3d::Zero();
+  Vector3d lowest = Vector3d::Zero();
+};
+
+FacetAtPose facet_at(const ActionContext& c, const Isometry3d& T, const Feature& f, const Vector3d& point,
+                     const Vector3d& n) {
+  const Link& link = c.body->links[static_cast<std::size_t>(f.body)];
+  const Shape& shape = *link.shape;
+  const Isometry3d T_WL = T * link.T_BL;
+  FacetAtPose out;
+  double lowest = std::numeric_limits<double>::infinity();
+  const auto& triangles = shape.mesh().triangles;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (shape.surface(static_cast<int>(t)) != f.surface || shape.normal(static_cast<int>(t)).isZero()) continue;
+    out.normal = T_WL.linear() * shape.normal(static_cast<int>(t));
+    for (int k = 0; k < 3; ++k) {
+      const Vector3d v = T_WL * shape.mesh().vertices[static_cast<std::size_t>(triangles[t][static_cast<std::size_t>(k)])];
+      const double h = n.dot(v - point);
+      if (h < lowest) {
+        lowest = h;
+        out.lowest = v;
+      }
+    }
+  }
+  return out;
+}
+
+Isometry3d settle(const ActionContext& c, const Isometry3d& T) {
+  thread_local std::vector<ContactPair> pairs;
+  c.world->contacts(*c.body, T, pairs);
+  Isometry3d out = T;
+  std::vector<Vector3d> flat;  // static normals already lain on
+  for (const ContactPair& pair : pairs) {
+    if (pair.moving.surface.kind != SurfaceId::Kind::facet || pair.fixed.surface.kind != SurfaceId::Kind::facet) continue;
+    if (std::any_of(flat.begin(), flat.end(), [&](const Vector3d& m) { return m.dot(pair.normal) > std::cos(kAlignAngle); }))
+      continue;
+    const FacetAtPose facet = facet_at(c, out, pair.moving, pair.point, pair.normal);
+    const double angle = std::acos(std::clamp(-facet.normal.dot(pair.normal), -1.0, 1.0));
+    if (!(angle <= kAlignAngle)) continue;
+    flat.push_back(pair.normal);
+    if (angle < 1e-12) continue;
+    const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(facet.normal, -pair.normal);
+    out = Eigen::Translation3d(facet.lowest) * turn * Eigen::Translation3d(-facet.lowest) * out;
+  }
+  return c.world->colliding(*c.body, out) ? T : out;
+}
+
+ParticleEnd connect_particle(const ActionContext& c, const Particle& p, const Displacement& d, bool guarded) {
+  ParticleEnd out;
+  Isometry3d T1 = p.T_WB;
+  T1.translation() += d.dp;
+  T1.linear() = d.dR * p.T_WB.linear();
+  const bool hit = move_until_contact(c, p.T_WB, T1, out.T);
+  const Vector3d u = d.dp.norm() < 1e-9 ? Vector3d::Zero() : Vector3d(d.dp.normalized());
+  const bool stopped = hit && comply_toward(c, out.T, T1.translation(), u, out.yielded);
+  if (!guarded || stopped) return out;
+  // Guarded: on along the commanded direction past the target until a contact stops it.
+  if (d.dp.norm() < 1e-9) {
+    out.status = ActionStatus::no_motion;
+    return out;
+  }
+  const double length = distance_to_exit(c.workspace, out.T.translation(), u);
+  if (!comply_toward(c, out.T, out.T.translation() + u * length, u, out.yielded)) out.status = ActionStatus::no_contact;
+  return out;
 }
 
 ParticleEnd slide_particle(const ActionContext& c, const Particle& p, const Displacement& d) {
@@ -252,6 +373,7 @@ ActionResult execute(const ActionContext& context, const Belief& from, const Act
     e = action.kind == ActionKind::slide ? slide_particle(context, p, d)
                                          : connect_particle(context, p, d, action.kind == ActionKind::guarded);
     if (e.status != ActionStatus::ok) return;
+    e.T = settle(context, e.T);
     if (!context.workspace.contains(e.T.translation())) {
       e.status = ActionStatus::leaves_workspace;
       return;
@@ -261,7 +383,8 @@ ActionResult execute(const ActionContext& context, const Belief& from, const Act
       return;
     }
     particles[i] = {e.T, context.world->contact_state(*context.body, e.T)};
-    if (action.kind != ActionKind::slide && arrivals(context, p, e.T) > 1)
+    // A particle that yielded followed the surfaces it met on purpose: the rule is for stops.
+    if (action.kind != ActionKind::slide && !e.yielded && arrivals(context, p, e.T) > 1)
       e.status = ActionStatus::new_contacts;
   });
   for (const ParticleEnd& e : ends) {

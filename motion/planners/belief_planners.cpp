@@ -135,10 +135,21 @@ class BeliefPlanner final : public Planner {
     const int n = try_action(t, v, action);
     if (n < 0) return;
     if (check_goal(t, n)) return;
-    // Each iteration also tries a connect from the new belief to the goal.
-    const int g = try_action(t, n, {ActionKind::connect, problem_.goal});
-    if (g >= 0 && check_goal(t, g)) return;
+    if (try_goal(t, n)) return;
     if (t > 0) try_join(t, n);
+  }
+
+  /// Each iteration also tries a connect from the new belief to the goal (SPEC 5.6). When the goal
+  /// is a contact state (assembly) and the connect did not reach it, a guarded move toward it
+  /// follows: the contact that stops it is the goal's, whatever the particles' errors along the
+  /// approach (a connect stops each particle at its own noisy target, short of the seat for some).
+  /// This second try is this project's decision (issue 9, docs/architecture.md: compliant contact).
+  bool try_goal(int t, int n) {
+    const int g = try_action(t, n, {ActionKind::connect, problem_.goal});
+    if (g >= 0 && check_goal(t, g)) return true;
+    if (problem_.goal_contact.empty()) return false;
+    const int h = try_action(t, n, {ActionKind::guarded, problem_.goal});
+    return h >= 0 && check_goal(t, h);
   }
 
   /// Executes `action` from v; adds the result (or, ConCERRT, its siblings) to tree t. The main

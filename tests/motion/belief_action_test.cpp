@@ -9,6 +9,7 @@
 
 #include "motion/actions.hpp"
 #include "motion/belief.hpp"
+#include "peg_fixture.hpp"
 #include "world_fixtures.hpp"
 
 namespace asmplan::motion {
@@ -220,6 +221,93 @@ TEST(Actions, SameSeedSameResultWhateverTheThreadCount) {
   ASSERT_TRUE(one.ok());
   for (std::size_t i = 0; i < b.particles.size(); ++i)
     EXPECT_TRUE(one.belief.particles[i].T_WB.isApprox(many.belief.particles[i].T_WB, 0.0)) << i;
+}
+
+
+// Compliance (actions.hpp): a face resting within 5 degrees of flat is turned flat; a connect
+// yields to an incline steeper than the friction cone (atan 0.5 = 26.6 degrees) and follows it;
+// a guarded push inside the cone sticks where it lands, one outside slides (to the plate's edge).
+
+/// The angle between the body's z axis and the world's, rad.
+double tilt(const Isometry3d& T) { return std::acos(std::clamp((T.linear() * Vector3d::UnitZ()).z(), -1.0, 1.0)); }
+
+TEST(Compliance, GuardedOntoAPlateLaysATiltedFaceFlat) {
+  const CollisionWorld world({{make_shape("plate", box({-200, -200, -20}, {200, 200, 0})), Isometry3d::Identity()}}, kEps);
+  const MovingBody body = body_of(cube());
+  const ActionContext c = context_of(world, body);
+  const Belief b = initial_belief(world, body, pose({0, 0, 40}), 20, NoiseModel{}, 3);
+  double tilt_before = 0.0;
+  for (const Particle& p : b.particles) tilt_before = std::max(tilt_before, tilt(p.T_WB));
+  ASSERT_GT(tilt_before, 0.2 * std::numbers::pi / 180.0);  // sigma_0 = 0.5 deg per component
+  const ActionResult down = execute(c, b, {ActionKind::guarded, pose({0, 0, 20})}, 12);
+  ASSERT_TRUE(down.ok()) << to_string(down.status);
+  const auto yaw = [](const Isometry3d& T) {
+    const Vector3d x = T.linear() * Vector3d::UnitX();
+    return std::atan2(x.y(), x.x());
+  };
+  for (std::size_t i = 0; i < b.particles.size(); ++i) {
+    const Isometry3d& T = down.belief.particles[i].T_WB;
+    EXPECT_LT(tilt(T), 1e-6) << i;  // the bottom face lies flat: no tilt left (acos resolution)
+    EXPECT_NEAR(extreme(body, T, 2, 1.0), 0.0, kEps);
+    // The turn about the resting corner keeps the rotation about the plate's normal: the yaw
+    // between particles stays (the command turns all of them alike, to the target's).
+    const double before = yaw(b.particles[i].T_WB) - yaw(b.particles[0].T_WB);
+    const double after = yaw(T) - yaw(down.belief.particles[0].T_WB);
+    EXPECT_NEAR(after, before, 1e-3) << i;  // second order in the tilt (1.4 deg: 3e-4)
+  }
+  const Matrix6d cov = covariance(down.belief, c.rho);
+  EXPECT_LT(cov(3, 3) + cov(4, 4), 1e-12);  // the tilt components' spread is gone (mm^2)
+}
+
+/// The generated peg of peg_fixture.hpp: the plate with the countersunk hole, the peg moving.
+struct PegWorld {
+  geometry::Assembly assembly = generated_peg_assembly();
+  CollisionWorld world{{{make_shape("plate", assembly.parts[0].mesh), Isometry3d::Identity()}},
+                       0.005 * assembly.parts[1].bbox.diagonal().norm()};
+  MovingBody body = body_of(make_shape("peg", assembly.parts[1].mesh));
+  ActionContext context() const {
+    ActionContext c = context_of(world, body);
+    c.noise.sigma_motion = 0.0;
+    return c;
+  }
+};
+
+TEST(Compliance, ConnectYieldsDownTheCountersinkIntoTheBore) {
+  const PegWorld w;
+  const double eps = w.world.eps_c();
+  // 1.5 mm off the hole's axis, above it; the target is the bottom of the hole, 1.5 mm off too
+  // (inside the wall): the peg's tip lands on the countersink, slides down it into the bore and
+  // on down the bore to the bottom.
+  const Belief b = point_belief(w.world, w.body, pose({1.5, 0, 14}), 1);
+  const ActionResult r = execute(w.context(), b, {ActionKind::connect, pose({1.5, 0, 0})}, 1);
+  ASSERT_TRUE(r.ok()) << to_string(r.status);
+  const Isometry3d& T = r.belief.particles[0].T_WB;
+  EXPECT_LE(T.translation().head<2>().norm(), GeneratedPeg::kClearance + eps / 4);  // in the bore
+  EXPECT_NEAR(extreme(w.body, T, 2, 1.0), -GeneratedPeg::kDepth, eps);              // tip on its bottom
+  EXPECT_LT(tilt(T), 1e-6);
+}
+
+TEST(Compliance, AGuardedPushInsideTheFrictionConeSticksOutsideItSlides) {
+  const PegWorld w;
+  const double eps = w.world.eps_c();
+  // The tip 4 mm above the plate's top at x = 12 (clear of the countersink, radius 6.6).
+  const Belief b = point_belief(w.world, w.body, pose({12, 0, 14}), 1);
+  const auto push = [&](double degrees) {
+    const double a = degrees * std::numbers::pi / 180.0;
+    return execute(w.context(), b, {ActionKind::guarded, pose({12 + std::sin(a), 0, 14 - std::cos(a)})}, 1);
+  };
+  // 20 degrees from the normal: lands 4 tan 20 = 1.456 mm on and stays there.
+  const ActionResult stick = push(20.0);
+  ASSERT_TRUE(stick.ok()) << to_string(stick.status);
+  EXPECT_NEAR(stick.belief.particles[0].T_WB.translation().x(), 12 + 4 * std::tan(20.0 * std::numbers::pi / 180.0), eps);
+  EXPECT_NEAR(extreme(w.body, stick.belief.particles[0].T_WB, 2, 1.0), 0.0, eps);
+  // 40 degrees: lands at 12 + 4 tan 40 = 15.4 and slides along the top to the plate's edge (the
+  // tip, radius 3.7, over the rim of radius 20 where the 48-gon's facets are 19.96 out).
+  const ActionResult slid = push(40.0);
+  ASSERT_TRUE(slid.ok()) << to_string(slid.status);
+  const Isometry3d& T = slid.belief.particles[0].T_WB;
+  EXPECT_NEAR(T.translation().x(), GeneratedPeg::kPlateRadius + GeneratedPeg::kPegRadius - GeneratedPeg::kChamferRadial, 0.5);
+  EXPECT_NEAR(extreme(w.body, T, 2, 1.0), 0.0, eps);  // still on the top
 }
 
 }  // namespace
