@@ -74,4 +74,41 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen:
   return p - (n.dot(ap) / n.squaredNorm()) * n;
 }
 
+ClosestPair closest_segment_segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                                    const Eigen::Vector3d& q1) {
+  using Eigen::Vector3d;
+  const Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  // Lengths below this (relative to the segments' scale) are points.
+  const double tiny = 1e-24 * std::max({1.0, a, e, r.squaredNorm()});
+  double s = 0.0, t = 0.0;
+  if (a <= tiny && e <= tiny) {
+    s = t = 0.0;
+  } else if (a <= tiny) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= tiny) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2);
+      const double denominator = a * e - b * b;  // >= 0; 0 when parallel
+      s = denominator > tiny * std::max(a, e) ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  ClosestPair out;
+  out.on_first = p0 + s * d1;
+  out.on_second = q0 + t * d2;
+  out.distance = (out.on_first - out.on_second).norm();
+  return out;
+}
+
 }  // namespace asmplan::geometry

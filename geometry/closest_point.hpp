@@ -18,4 +18,16 @@ Eigen::Vector3d closest_point_on_segment(const Eigen::Vector3d& p, const Eigen::
 Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                           const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
+/// Two closest points, one on each primitive, and their distance.
+struct ClosestPair {
+  Eigen::Vector3d on_first = Eigen::Vector3d::Zero();
+  Eigen::Vector3d on_second = Eigen::Vector3d::Zero();
+  double distance = 0.0;
+};
+
+/** Closest points of segments [p0, p1] and [q0, q1] (Ericson, Real-Time Collision Detection,
+ *  5.1.9, with the parallel case clamped); zero-length segments are points. */
+ClosestPair closest_segment_segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                                    const Eigen::Vector3d& q1);
+
 }  // namespace asmplan::geometry

@@ -1,6 +1,5 @@
 #include "motion/triangle_distance.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -10,41 +9,6 @@
 namespace asmplan::motion {
 
 using Eigen::Vector3d;
-
-ClosestPair closest_segment_segment(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0, const Vector3d& q1) {
-  const Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  // Lengths below this (relative to the segments' scale) are points.
-  const double tiny = 1e-24 * std::max({1.0, a, e, r.squaredNorm()});
-  double s = 0.0, t = 0.0;
-  if (a <= tiny && e <= tiny) {
-    s = t = 0.0;
-  } else if (a <= tiny) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= tiny) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2);
-      const double denominator = a * e - b * b;  // >= 0; 0 when parallel
-      s = denominator > tiny * std::max(a, e) ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  ClosestPair out;
-  out.on_first = p0 + s * d1;
-  out.on_second = q0 + t * d2;
-  out.distance = (out.on_first - out.on_second).norm();
-  return out;
-}
 
 namespace {
 
@@ -79,7 +43,7 @@ ClosestPair closest_segment_triangle(const Vector3d& p, const Vector3d& q, const
     consider({*end, on_triangle, (*end - on_triangle).norm()});
   }
   const std::array<const Vector3d*, 3> corners = {&a, &b, &c};
-  for (std::size_t k = 0; k < 3; ++k) consider(closest_segment_segment(p, q, *corners[k], *corners[(k + 1) % 3]));
+  for (std::size_t k = 0; k < 3; ++k) consider(geometry::closest_segment_segment(p, q, *corners[k], *corners[(k + 1) % 3]));
   return best;
 }
 

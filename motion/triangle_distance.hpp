@@ -1,23 +1,15 @@
 #pragma once
 /// Exact (double) distances between segments and triangles: the narrow phase of the collision
-/// world's contacts and clearance (motion/collision_world.hpp). Closest points on triangles come
-/// from geometry/closest_point.hpp.
+/// world's contacts and clearance (motion/collision_world.hpp). Closest points on triangles and
+/// between segments come from geometry/closest_point.hpp.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "geometry/closest_point.hpp"
+
 namespace asmplan::motion {
 
-/// Two closest points, one on each primitive, and their distance.
-struct ClosestPair {
-  Eigen::Vector3d on_first = Eigen::Vector3d::Zero();
-  Eigen::Vector3d on_second = Eigen::Vector3d::Zero();
-  double distance = 0.0;
-};
-
-/** Closest points of segments [p0, p1] and [q0, q1] (Ericson, Real-Time Collision Detection,
- *  5.1.9, with the parallel case clamped); zero-length segments are points. */
-ClosestPair closest_segment_segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
-                                    const Eigen::Vector3d& q1);
+using geometry::ClosestPair;
 
 /** Whether segment [p, q] meets the closed triangle (a, b, c) off its plane: p and q on opposite
  *  sides (or one on it) and the line through the triangle (signed volumes). A segment lying in

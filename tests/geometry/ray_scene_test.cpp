@@ -85,35 +85,6 @@ std::optional<double> moller_trumbore(const Vector3d& o, const Vector3d& d, cons
   return e2.dot(q) / det;
 }
 
-// Distance between segments [p1, q1] and [p2, q2] (Ericson 5.1.9).
-double segment_distance(const Vector3d& p1, const Vector3d& q1, const Vector3d& p2, const Vector3d& q2) {
-  const Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  if (a == 0.0 && e == 0.0) return r.norm();
-  if (a == 0.0) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e == 0.0) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2);
-      const double denominator = a * e - b * b;
-      s = denominator != 0.0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return (p1 + s * d1 - (p2 + t * d2)).norm();
-}
-
 struct Reference {
   bool hit = false;
   double t = kInf;
@@ -177,7 +148,7 @@ class BruteForce {
                       (std::isfinite(ray.t_far) && near_surface(o + ray.t_far * d, eps));
     for (const auto& [a, b] : edges_) {
       if (first.ambiguous) break;
-      first.ambiguous = segment_distance(start, end, a, b) <= eps;
+      first.ambiguous = closest_segment_segment(start, end, a, b).distance <= eps;
     }
     return first;
   }

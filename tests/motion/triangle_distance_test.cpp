@@ -10,6 +10,7 @@ namespace asmplan::motion {
 namespace {
 
 using Eigen::Vector3d;
+using geometry::closest_segment_segment;
 
 Vector3d random_point(std::mt19937_64& rng, double half) {
   std::uniform_real_distribution<double> u(-half, half);
