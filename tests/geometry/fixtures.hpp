@@ -1,6 +1,7 @@
 #pragma once
 /// Test fixtures for the loader tests: a temporary directory and writers for mesh files in the
-/// formats assimp reads, written by hand so the loader is checked against files it did not make.
+/// formats assimp reads, written by hand so the loader is checked against files it did not make;
+/// and parts built in code for the tests of the later stages.
 #include <unistd.h>
 
 #include <Eigen/Geometry>
@@ -14,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/assembly.hpp"
+#include "geometry/mass_properties.hpp"
 #include "geometry/mesh.hpp"
 
 namespace asmplan::geometry::testing {
@@ -40,6 +43,17 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// A part of `mesh` with its mass properties and bounding box, as the loader would give them.
+inline Part make_part(const std::string& name, Mesh mesh, TaskLabel label = TaskLabel::graspable) {
+  Part part;
+  part.name = name;
+  part.label = label;
+  part.mesh = std::move(mesh);
+  part.mass = mass_properties(part.mesh);
+  part.bbox = bounding_box(part.mesh);
+  return part;
+}
 
 inline void write_text(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);

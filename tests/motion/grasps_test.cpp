@@ -4,7 +4,6 @@
 
 #include "datasets/csg.hpp"
 #include "datasets/shapes.hpp"
-#include "geometry/mass_properties.hpp"
 #include "motion/cell.hpp"
 #include "motion/scenes.hpp"
 #include "world_fixtures.hpp"
@@ -13,17 +12,6 @@ namespace asmplan::motion {
 namespace {
 
 using namespace testing;
-
-geometry::Part make_part(const std::string& name, geometry::Mesh mesh,
-                         geometry::TaskLabel label = geometry::TaskLabel::graspable) {
-  geometry::Part p;
-  p.name = name;
-  p.label = label;
-  p.mesh = std::move(mesh);
-  p.mass = geometry::mass_properties(p.mesh);
-  p.bbox = geometry::bounding_box(p.mesh);
-  return p;
-}
 
 /// A table top z <= 0 and the part standing on it where its mesh puts it.
 struct OnTable {

@@ -11,25 +11,22 @@
 
 #include "geometry/assembly.hpp"
 #include "geometry/closest_point.hpp"
-#include "geometry/mass_properties.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/primitives.hpp"
 #include "motion/collision_world.hpp"
 #include "motion/triangle_distance.hpp"
+#include "tests/geometry/fixtures.hpp"
 
 namespace asmplan::motion::testing {
 
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
+using geometry::testing::make_part;
+
 /// A box part from its corners, with its mass properties and bounding box (products built in code).
 inline geometry::Part box_part(const std::string& name, const Vector3d& min, const Vector3d& max) {
-  geometry::Part p;
-  p.name = name;
-  p.mesh = geometry::box(min, max);
-  p.mass = geometry::mass_properties(p.mesh);
-  p.bbox = geometry::bounding_box(p.mesh);
-  return p;
+  return make_part(name, geometry::box(min, max));
 }
 
 inline Isometry3d pose(const Vector3d& t, const Eigen::Matrix3d& r = Eigen::Matrix3d::Identity()) {

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "geometry/assembly.hpp"
-#include "geometry/mass_properties.hpp"
 #include "geometry/primitives.hpp"
 #include "relations/relation_set.hpp"
+#include "tests/geometry/fixtures.hpp"
 
 namespace asmplan::relations::testing {
 
@@ -63,16 +63,7 @@ inline std::vector<Placement> placements() {
   return out;
 }
 
-inline geometry::Part make_part(const std::string& name, Mesh mesh,
-                                geometry::TaskLabel label = geometry::TaskLabel::graspable) {
-  geometry::Part part;
-  part.name = name;
-  part.label = label;
-  part.mesh = std::move(mesh);
-  part.bbox = geometry::bounding_box(part.mesh);
-  part.mass = geometry::mass_properties(part.mesh);
-  return part;
-}
+using geometry::testing::make_part;
 
 /// Reference part (index 0) and moving part (index 1), both placed by `placement`.
 inline geometry::Assembly two_parts(const Mesh& reference, const Mesh& moving, const Placement& placement = {},
