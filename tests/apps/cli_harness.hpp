@@ -20,6 +20,11 @@
 
 namespace asmplan::cli_testing {
 
+// What every CLI test uses, so that its file does not repeat the declarations.
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
 /// A 10 x 20 x 30 box (mm) with its corner at the origin, as an indexed OBJ object named `block`.
 inline const char* const kBoxObj =
     "o block\n"

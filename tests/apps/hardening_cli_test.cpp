@@ -15,9 +15,6 @@
 namespace asmplan::cli_testing {
 namespace {
 
-namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-
 /// Two of kBoxObj's blocks side by side (b on a's +x face): a manifest of one mesh file.
 const char* const kTwoBlocks = R"({"format": "asmplan.assembly", "version": 1, "unit": "mm", "parts": [
   {"name": "a", "mesh": "block.obj"},

@@ -12,9 +12,6 @@
 namespace asmplan::cli_testing {
 namespace {
 
-namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-
 class InspectCli : public CliHarness {
  protected:
   InspectCli() : CliHarness(tool("asm-relations"), "inspect-cli") {}

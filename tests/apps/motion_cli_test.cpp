@@ -15,7 +15,6 @@
 namespace asmplan::cli_testing {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
 
 class MotionCli : public CliHarness {

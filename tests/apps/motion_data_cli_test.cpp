@@ -13,9 +13,6 @@
 namespace asmplan::cli_testing {
 namespace {
 
-namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-
 class MotionDataCli : public CliHarness {
  protected:
   MotionDataCli() : CliHarness(tool("asm-motion"), "motion-data-cli") {}

@@ -17,7 +17,6 @@
 namespace asmplan::cli_testing {
 namespace {
 
-using ::testing::StartsWith;
 using nlohmann::json;
 
 /// The motor P2 into the base P1 alone, noise-free (RRT-Connect: one particle per belief).

@@ -13,7 +13,6 @@
 namespace asmplan::cli_testing {
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::string kQuick = " --planner rrtconnect --max-context 2 --placements 1 --iterations 60 --trials 4 --generations 20";

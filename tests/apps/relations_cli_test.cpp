@@ -13,10 +13,6 @@
 namespace asmplan::cli_testing {
 namespace {
 
-namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::StartsWith;
-
 class RelationsCli : public CliHarness {
  protected:
   RelationsCli() : CliHarness(tool("asm-relations"), "relations-cli") {}

@@ -14,9 +14,6 @@
 namespace asmplan::cli_testing {
 namespace {
 
-namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::StartsWith;
 using Files = std::set<std::string>;
 
 /// Three parts, hand-written with only the needed fields; the screw can only follow the pin.

@@ -12,9 +12,6 @@
 namespace asmplan::cli_testing {
 namespace {
 
-namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-
 const fs::path kStep = kDatasets / "step";
 
 std::string product(const std::string& name) { return quoted(kStep / name / (name + ".step")); }
