@@ -74,7 +74,7 @@ if(TARGET asmplan_motion)
   find_package(fcl REQUIRED)
   add_executable(bench_planners bench_planners.cpp)
   target_include_directories(bench_planners SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
-  target_link_libraries(bench_planners PRIVATE asmplan_motion asmplan_geometry ${ASMPLAN_OMPL_LIBRARY} fcl
+  target_link_libraries(bench_planners PRIVATE asmplan_motion asmplan_geometry asmplan_datasets ${ASMPLAN_OMPL_LIBRARY} fcl
     benchmark::benchmark asmplan_warnings)
   target_compile_definitions(bench_planners PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -13,6 +13,9 @@
 // rigid sweep (translation and rotation, conservative advancement on the sweep probes) from the
 // pre-insertion pose to the goal tilted by 2 degrees, which must stop on the plate.
 //
+// The belief planners on peg-in-hole (belief_peg/): the Factory pegs and the generated 0.1 mm peg,
+// 20 seeds of 10 s each, issue 9's table.
+//
 // Own checks (exit status 1): the inserted peg's contact state is the problem's goal contact and
 // not empty; our RRT-Connect reaches the goal in >= 95 % of the runs of every
 // task (SPEC 5.6 acceptance for the RRT family); on the corner, mean US(ConCERRT) < mean
@@ -41,6 +44,7 @@
 #include "motion/planners/planner.hpp"
 #include "motion/tasks.hpp"
 #include "motion/uncertainty.hpp"
+#include "../motion/peg_fixture.hpp"
 
 namespace {
 
@@ -292,28 +296,57 @@ void belief_seeds(benchmark::State& state, const Task& task, const std::string& 
   }
 }
 
-/// CERRT and ConCERRT on the Factory round peg's assembly task (sigma_0 = 0.5 mm, N = 20), a few
-/// seeds of kTimeLimit each: what they reach there (docs/performance.md: planners; reported, no check).
-constexpr int kPegSeeds = 3;
+/// CERRT and ConCERRT on peg-in-hole assembly tasks (sigma_0 = 0.5 mm and 0.5 deg, N = 20, gamma
+/// 0.95): the Factory round and rectangular pegs and the generated 0.1 mm-clearance peg
+/// (tests/motion/peg_fixture.hpp), kPegSeeds seeds of kTimeLimit each: success, median wall time
+/// of the solved runs, mean US, contact share and beliefs (issue 9's table, docs/performance.md:
+/// planners; reported, no check: the acceptance is not met yet).
+constexpr int kPegSeeds = 20;
 void peg_seeds(benchmark::State& state, const Task& task, const std::string& planner) {
   for (auto _ : state) {
+    std::vector<double> times;
+    Outcome o;
     int solved = 0;
     long iterations = 0;
-    double wall = 0.0;
     for (int seed = 1; seed <= kPegSeeds; ++seed) {
       PlanningProblem p = task.problem;
       p.seed = static_cast<std::uint64_t>(seed);
       auto x = make_planner(planner);
       x->setup(p);
       const Policy policy = x->solve(Termination::seconds(kTimeLimit));
-      solved += policy.solved;
       iterations += policy.iterations;
-      wall = std::max(wall, policy.planning_time);
+      if (!policy.solved) continue;
+      const PolicyScore s = score(policy, p.gamma, p.rho);
+      ++solved;
+      times.push_back(policy.planning_time);
+      o.mean_us += s.us;
+      o.contact_share += s.contact_share;
+      o.beliefs += s.beliefs;
     }
-    state.counters["success"] = static_cast<double>(solved) / kPegSeeds;
+    std::sort(times.begin(), times.end());
+    o.success = static_cast<double>(solved) / kPegSeeds;
+    o.median = times.empty() ? 0.0 : times[times.size() / 2];
+    if (solved > 0) {
+      o.mean_us /= solved;
+      o.contact_share /= solved;
+      o.beliefs /= solved;
+    }
+    state.counters["success"] = o.success;
+    state.counters["median_s"] = o.median;
+    state.counters["mean_US"] = o.mean_us;
+    state.counters["contact_share"] = o.contact_share;
+    state.counters["beliefs"] = o.beliefs;
     state.counters["iterations_per_run"] = static_cast<double>(iterations) / kPegSeeds;
-    state.counters["longest_run_s"] = wall;
   }
+}
+
+/// The generated peg of tests/motion/peg_fixture.hpp as an assembly task.
+std::unique_ptr<Task> generated_peg_task() {
+  auto task = std::make_unique<Task>();
+  task->name = "generated_peg";
+  static const geometry::Assembly assembly = motion::testing::generated_peg_assembly();
+  task->problem = assembly_task(assembly, 1, {true, false}, {}, task->world);
+  return task;
 }
 
 /// CollisionWorld::contact_state of the peg at its goal pose, the per-particle query of every action.
@@ -365,13 +398,13 @@ int main(int argc, char** argv) {
                                  [planner](benchmark::State& s) { belief_seeds(s, *corner, planner); })
         ->Iterations(1)
         ->Unit(benchmark::kSecond);
-  for (const char* planner : {"cerrt", "concerrt"}) {
-    const Task* peg = tasks()[1].get();
-    benchmark::RegisterBenchmark((std::string("belief_peg/") + planner + "/" + peg->name).c_str(),
-                                 [planner, peg](benchmark::State& s) { peg_seeds(s, *peg, planner); })
-        ->Iterations(1)
-        ->Unit(benchmark::kSecond);
-  }
+  static const std::unique_ptr<Task> generated_peg = generated_peg_task();
+  for (const Task* peg : {generated_peg.get(), tasks()[1].get(), tasks()[2].get()})
+    for (const char* planner : {"cerrt", "concerrt"})
+      benchmark::RegisterBenchmark((std::string("belief_peg/") + planner + "/" + peg->name).c_str(),
+                                   [planner, peg](benchmark::State& s) { peg_seeds(s, *peg, planner); })
+          ->Iterations(1)
+          ->Unit(benchmark::kSecond);
   {
     const Task* peg = tasks()[1].get();
     benchmark::RegisterBenchmark(("contacts/inserted/" + peg->name).c_str(),

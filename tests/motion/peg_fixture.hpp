@@ -5,7 +5,7 @@
 // (0.1 mm radial clearance) 10 mm deep, whose countersink rises at 35 degrees from the bore at
 // z = -1.75 to radius 6.6 mm at the plate's top (z = 0), in a round plate of radius 20 mm from
 // z = -14 to 0. Assembled, the peg's tip rests on the hole's bottom (z = -10). Both are revolved
-// with the same 48 segments, so their facets face each other 0.1 mm apart.
+// with the same 24 segments, so their facets face each other 0.1 mm apart (0.099 at mid-facet).
 //
 // Why these angles: contact pairs count when the faces' normals are opposed within 45 degrees
 // (CollisionWorld::contacts), so no cone here is at 45 degrees (the countersink's normal is 55
@@ -27,7 +27,7 @@ struct GeneratedPeg {
   static constexpr double kClearance = 0.1, kDepth = 10.0;
   static constexpr double kCountersinkRadius = 6.6, kCountersinkDepth = 1.75;  // (6.6 - 4.1) tan 35 deg
   static constexpr double kPlateRadius = 20.0, kPlateBottom = -14.0;
-  static constexpr int kSegments = 48;
+  static constexpr int kSegments = 24;
 };
 
 inline geometry::Part generated_part(const char* name, geometry::Mesh mesh) {
