@@ -7,7 +7,9 @@
 #include <oneapi/tbb/global_control.h>
 
 #include "motion/planners/planner.hpp"
+#include "motion/tasks.hpp"
 #include "motion/uncertainty.hpp"
+#include "peg_fixture.hpp"
 #include "world_fixtures.hpp"
 
 namespace asmplan::motion {
@@ -222,6 +224,42 @@ TEST(ConCerrt, SplitsAtTheHoleAndPlansEverySibling) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cerrt, BeliefPlanners, ::testing::Values("cerrt", "concerrt"));
+
+// The generated peg of peg_fixture.hpp (0.1 mm clearance, blind countersunk hole) as SPEC 5.8's
+// assembly task, sigma_0 = 0.5 mm and 0.5 deg, N = 20, gamma 0.95: ConCERRT reaches the goal
+// (every particle within 1 mm and 1 deg of the assembled pose and in its contact state) with
+// US < 1 within 40 iterations on 2 of seeds 1-5 (2 and 5; deterministic: iterations, not time).
+// Without compliance (actions.hpp) no belief reaches the bore: a rigid tip stays on the
+// countersink and orientation never aligns. The 20-seed table (65 % in 10 s) and CERRT, which
+// does not solve this task yet: docs/performance.md (planners).
+TEST(ConCerrt, GeneratedPegWithPoint1mmClearance) {
+  const geometry::Assembly assembly = generated_peg_assembly();
+  TaskWorld world;
+  PlanningProblem problem = assembly_task(assembly, 1, {true, false}, {}, world);
+  ASSERT_FALSE(problem.goal_contact.empty());
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    problem.seed = seed;
+    auto planner = make_planner("concerrt");
+    planner->setup(problem);
+    const Policy policy = planner->solve(Termination::iterations(40));
+    if (!policy.solved) continue;
+    ++solved;
+    for (const PolicyBranch& b : policy.branches) {
+      const Belief& last = policy.vertices[static_cast<std::size_t>(b.path.back())].belief;
+      if (b.reaches_goal) {
+        EXPECT_TRUE(at_goal(problem, last));
+      } else {
+        EXPECT_GE(b.joins, 0);
+      }
+    }
+    const PolicyScore s = score(policy, problem.gamma, problem.rho);
+    EXPECT_LE(s.final_spread, problem.goal_position);
+    EXPECT_GT(s.contact_share, 0.0);
+    EXPECT_LT(s.us, 1.0);
+  }
+  EXPECT_GE(solved, 2);
+}
 
 }  // namespace
 }  // namespace asmplan::motion
