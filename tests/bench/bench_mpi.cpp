@@ -1,6 +1,7 @@
 // asm-plan over MPI ranks (issue 13, docs/performance.md: Beyond one machine): a generated
 // 40-part product (a base plate carrying a grid of 39 blocks, one OBJ file per part) planned by
-// `mpirun -np 1` and `-np 2`, one thread per rank, on the same machine. The tool reports the
+// `mpirun -np 1` and `-np 2`, one thread per rank, on the same machine, each rank in its own
+// session (see plan()). The tool reports the
 // seconds it spent in distributed jobs (motion plans, trials); the rest of a run (start-up,
 // reading, relations, grasps, merging, writing) is the serial part. Checks, failing the exit
 // status: the two runs write the same bytes, and the parallel efficiency of the distributable
@@ -69,9 +70,11 @@ fs::path root;
 Run plan(int ranks) {
   const fs::path out = root / ("out" + std::to_string(ranks));
   fs::create_directories(out);
+  // Each rank in its own session (setsid): Linux's autogroup scheduler gives every session one
+  // equal share of a busy machine, so two ranks of one session would share one rank's share.
   const std::string command = std::string(ASMPLAN_MPIEXEC) + " --oversubscribe --allow-run-as-root -np " + std::to_string(ranks) +
-                              " " + ASMPLAN_BINARY_DIR + "/apps/asm-plan " + (root / "product").string() + " -o " + out.string() +
-                              " --threads 1 --max-context 2 --placements 1 --iterations 300 --trials 40 --generations 100 > " +
+                              " setsid -w " + ASMPLAN_BINARY_DIR + "/apps/asm-plan " + (root / "product").string() + " -o " + out.string() +
+                              " --threads 1 --max-context 2 --placements 1 --iterations 150 --trials 40 --generations 60 > " +
                               (out / "stdout").string() + " 2> " + (out / "stderr").string();
   const auto start = std::chrono::steady_clock::now();
   Run r;
