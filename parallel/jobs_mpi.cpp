@@ -225,6 +225,9 @@ int ranks() {
 
 std::vector<std::string> distribute(const Jobs& jobs, const Records& records) {
   if (ranks() == 1) return detail::distribute_here(jobs, records);
+  // All ranks start together: a rank still in its serial part would otherwise leave the root
+  // working alone, and distributed_seconds() would count that wait as distributed time.
+  MPI_Barrier(MPI_COMM_WORLD);
   const detail::DistributedClock clock;
   std::string all;
   if (is_root()) {

@@ -71,8 +71,11 @@ Run plan(int ranks) {
   const fs::path out = root / ("out" + std::to_string(ranks));
   fs::create_directories(out);
   // Each rank in its own session (setsid): Linux's autogroup scheduler gives every session one
-  // equal share of a busy machine, so two ranks of one session would share one rank's share.
-  const std::string command = std::string(ASMPLAN_MPIEXEC) + " --oversubscribe --allow-run-as-root -np " + std::to_string(ranks) +
+  // equal share of a busy machine, so two ranks of one session would share one rank's share. Not
+  // bound to a core (--bind-to none): on a machine others load, a pinned rank cannot move off a
+  // busy core.
+  const std::string command = std::string(ASMPLAN_MPIEXEC) + " --oversubscribe --bind-to none --allow-run-as-root -np " +
+                              std::to_string(ranks) +
                               " setsid -w " + ASMPLAN_BINARY_DIR + "/apps/asm-plan " + (root / "product").string() + " -o " + out.string() +
                               " --threads 1 --max-context 2 --placements 1 --iterations 150 --trials 40 --generations 60 > " +
                               (out / "stdout").string() + " 2> " + (out / "stderr").string();
