@@ -49,13 +49,6 @@ std::function<void(std::size_t, std::size_t, double)> progress_printer() {
   };
 }
 
-/// `<part>_<subassembly as hex mask>.json`: one file per planned (part, subassembly).
-std::string policy_file_name(const geometry::Assembly& assembly, const motion::PlannedSubassembly& p) {
-  std::vector<std::uint64_t> with((assembly.parts.size() + 63) / 64, 0);
-  for (int i : p.with) with[static_cast<std::size_t>(i) / 64] |= std::uint64_t{1} << (i % 64);
-  return assembly.parts[static_cast<std::size_t>(p.part)].name + "_" + relations::mask_to_hex(with, assembly.parts.size()) + ".json";
-}
-
 int run_data(const DataOptions& o) {
   motion::check_options(o.algorithm);
   cli::OutputSet outputs({o.input});
@@ -81,7 +74,8 @@ int run_data(const DataOptions& o) {
   relations.motion = std::move(result.motion);
   for (const motion::PlannedSubassembly& p : result.plans) {
     if (!options.keep_policies) break;
-    const std::filesystem::path file = std::filesystem::path(o.policies) / policy_file_name(assembly, p);
+    if (p.policy_file.empty()) continue;  // a blocked start: nothing was planned
+    const std::filesystem::path file = std::filesystem::path(o.policies) / p.policy_file;
     outputs.claim(file, "--policies");
     outputs.set(file, p.policy);
   }

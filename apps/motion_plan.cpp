@@ -15,6 +15,8 @@
 #include "apps/motion_commands.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
+#include "motion/cell.hpp"
+#include "motion/placements.hpp"
 #include "motion/policy_io.hpp"
 #include "motion/tasks.hpp"
 #include "motion/uncertainty.hpp"
@@ -26,6 +28,7 @@ namespace {
 struct PlanOptions {
   std::string input, part, with, task = "assembly", planner = "concerrt", output;
   int placement = 0;
+  int grasp = 0;        // pick, transport: the index among the part's grasp candidates (best quality first)
   double gamma = -1.0;  // < 0: the task's gamma (SPEC 5.8); --gamma's callback checks what is given
   int particles = 20;
   double time_limit = 10.0;
@@ -52,14 +55,38 @@ std::vector<bool> present_parts(const geometry::Assembly& a, const PlanOptions& 
 }
 
 void validate(const PlanOptions& o) {
-  if (o.task != "assembly")
-    throw InputError("--task: \"" + o.task + "\" is not built yet (planned: pick, transport); use assembly");
-  if (o.placement != 0) throw InputError("--placement: only 0 (the assembled orientation) is built yet");
+  if (o.task != "assembly" && o.task != "pick" && o.task != "transport")
+    throw InputError("--task: expected pick, transport or assembly, got \"" + o.task + "\"");
+  if (o.placement < 0) throw InputError("--placement: expected a placement index >= 0");
+  if (o.grasp < 0) throw InputError("--grasp: expected a candidate index >= 0");
   if (o.particles < 1) throw InputError("--particles: expected at least 1");
   if (!(o.time_limit > 0.0 && std::isfinite(o.time_limit))) throw InputError("--time-limit: expected a positive number of seconds");
   bool known = false;
   for (const std::string& name : motion::planner_names()) known = known || name == o.planner;
   if (!known) throw InputError("--planner: unknown planner \"" + o.planner + "\"");
+}
+
+/// The part's grasp --grasp among its candidates (motion/grasps.hpp, best quality first).
+motion::Grasp chosen_grasp(const PlanOptions& o, const geometry::Part& part, const motion::Cell& cell) {
+  const std::vector<motion::Grasp> candidates = motion::grasp_candidates(part, motion::Gripper(cell.gripper));
+  if (static_cast<std::size_t>(o.grasp) >= candidates.size())
+    throw InputError("--grasp: part \"" + o.part + "\" has " + std::to_string(candidates.size()) + " grasp candidates, no " +
+                     std::to_string(o.grasp));
+  return candidates[static_cast<std::size_t>(o.grasp)];
+}
+
+/// The task of SPEC 5.8 that --task names; pick and transport in the default cell.
+motion::PlanningProblem task_problem(const PlanOptions& o, const geometry::Assembly& assembly, int moving,
+                                     motion::TaskWorld& world) {
+  const std::vector<bool> present = present_parts(assembly, o, moving);
+  if (o.task == "assembly") return motion::assembly_task(assembly, moving, present, {}, world);
+  const motion::Cell cell = motion::default_cell(assembly);
+  const motion::Grasp grasp = chosen_grasp(o, assembly.parts[static_cast<std::size_t>(moving)], cell);
+  if (o.task == "pick") return motion::pick_task(assembly, cell, moving, grasp, {}, world);
+  const auto count = motion::placements(assembly.parts[assembly.base_index()], o.placement + 1).size();
+  if (static_cast<std::size_t>(o.placement) >= count)
+    throw InputError("--placement: the base part has " + std::to_string(count) + " placements, no " + std::to_string(o.placement));
+  return motion::transport_task(assembly, cell, moving, grasp, present, o.placement, {}, {}, world);
 }
 
 std::string summary(const PlanOptions& o, const motion::Policy& policy, const motion::PolicyScore& s) {
@@ -81,9 +108,7 @@ int run_plan(const PlanOptions& o) {
   const geometry::Assembly assembly = geometry::load_assembly(o.input);
   const int moving = part_index(assembly, o.part, "--part");
   motion::TaskWorld world;
-  motion::AssemblyTaskOptions task_options;
-  motion::PlanningProblem problem =
-      motion::assembly_task(assembly, moving, present_parts(assembly, o, moving), task_options, world);
+  motion::PlanningProblem problem = task_problem(o, assembly, moving, world);
   if (o.gamma >= 0.0) problem.gamma = o.gamma;
   problem.particles = o.particles;
   problem.seed = seed;
@@ -107,7 +132,8 @@ Subcommand add_plan_command(CLI::App& parent) {
   app->add_option("--part", o->part, "the moving part")->required();
   app->add_option("--with", o->with, "parts present, comma-separated (default: every other part)");
   app->add_option("--task", o->task, "pick | transport | assembly")->capture_default_str();
-  app->add_option("--placement", o->placement, "fixture placement index")->capture_default_str();
+  app->add_option("--placement", o->placement, "fixture placement index (transport; SPEC 5.3)")->capture_default_str();
+  app->add_option("--grasp", o->grasp, "pick, transport: grasp candidate index, best first")->capture_default_str();
   app->add_option("--planner", o->planner, "concerrt | cerrt | rrt | rrtconnect | rrtstar | rrtstarconnect")
       ->capture_default_str();
   app->add_option_function<double>(

@@ -13,6 +13,7 @@
 #include "motion/product_grasps.hpp"
 #include "motion/tasks.hpp"
 #include "motion/uncertainty.hpp"
+#include "relations/relations_io.hpp"
 
 namespace asmplan::motion {
 
@@ -32,17 +33,43 @@ bool subset_of(const PartMask& a, const PartMask& b) {
   return true;
 }
 
-/// Drops every mask that is a superset of another (it can never help, constraints.hpp) and
-/// duplicates; keeps the first of equal masks, in input order.
-std::vector<PartMask> minimal_masks(const std::vector<PartMask>& masks) {
-  std::vector<PartMask> out;
+/// The indices of the masks that are no superset of another (a superset can never help,
+/// constraints.hpp) and no duplicate: the first of equal masks is kept, in input order.
+std::vector<std::size_t> minimal_indices(const std::vector<PartMask>& masks) {
+  std::vector<std::size_t> out;
   for (std::size_t a = 0; a < masks.size(); ++a) {
     bool dominated = false;
     for (std::size_t b = 0; b < masks.size() && !dominated; ++b)
       dominated = b != a && subset_of(masks[b], masks[a]) && (masks[b] != masks[a] || b < a);
-    if (!dominated) out.push_back(masks[a]);
+    if (!dominated) out.push_back(a);
   }
   return out;
+}
+
+/// A usable grasp class of a part: the parts that block it and the grasp that stands for it (the
+/// first, i.e. best-quality, candidate of the first placement with these blockers).
+struct GraspClass {
+  PartMask blockers;
+  relations::MotionData::SetDetail detail;  // placement, tool, grasp; no policy
+};
+
+/// The classes whose blockers are minimal (minimal_indices).
+std::vector<GraspClass> minimal_classes(const std::vector<GraspClass>& classes) {
+  std::vector<PartMask> masks;
+  for (const GraspClass& c : classes) masks.push_back(c.blockers);
+  std::vector<GraspClass> out;
+  for (std::size_t i : minimal_indices(masks)) out.push_back(classes[i]);
+  return out;
+}
+
+relations::MotionData::SetDetail grasp_detail(int placement, Tool tool, const Eigen::Isometry3d& T_AG) {
+  relations::MotionData::SetDetail d;
+  d.placement = placement;
+  d.tool = to_string(tool);
+  d.grasp_translation = T_AG.translation();
+  const Eigen::Quaterniond q(T_AG.rotation());
+  d.grasp_quaternion = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+  return d;
 }
 
 /// splitmix64: decorrelated per-plan seeds from (seed, part, subset).
@@ -59,18 +86,19 @@ double box_distance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) 
   return gap.norm();
 }
 
-/// Per part, the blockers of each usable grasp class at any placement: the parts its grasps hit
-/// in the complete product, minimal sets only. A grasp that hits the part itself, a cell body or
-/// is out of reach is no grasp at all.
-std::vector<std::vector<PartMask>> grasp_blockers(const geometry::Assembly& assembly, const ProductGrasps& grasps) {
+/// Per part, its usable grasp classes at any placement: the parts its grasps hit in the complete
+/// product, minimal sets only. A grasp that hits the part itself, a cell body or is out of reach
+/// is no grasp at all.
+std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& assembly, const ProductGrasps& grasps) {
   const std::size_t n = assembly.parts.size();
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < n; ++i) index[assembly.parts[i].name] = static_cast<int>(i);
-  std::vector<std::vector<PartMask>> out(n);
+  std::vector<std::vector<GraspClass>> out(n);
   for (const PartGrasps& pg : grasps.parts) {
-    std::vector<PartMask> masks;
+    std::vector<GraspClass> classes;
     for (std::size_t c = 1; c < pg.feasibility.size(); ++c)  // context 0 is "pick"
-      for (const Feasibility& f : pg.feasibility[c]) {
+      for (std::size_t g = 0; g < pg.feasibility[c].size(); ++g) {
+        const Feasibility& f = pg.feasibility[c][g];
         if (f.hits_part || f.unreachable) continue;
         PartMask mask(words_for(n), 0);
         bool only_parts = true;
@@ -79,9 +107,10 @@ std::vector<std::vector<PartMask>> grasp_blockers(const geometry::Assembly& asse
           only_parts = only_parts && it != index.end();
           if (it != index.end()) set_bit(mask, it->second);
         }
-        if (only_parts) masks.push_back(std::move(mask));
+        if (only_parts)
+          classes.push_back({std::move(mask), grasp_detail(static_cast<int>(c) - 1, pg.tool, pg.candidates[g].T_AG)});
       }
-    out[pg.part] = minimal_masks(masks);
+    out[pg.part] = minimal_classes(classes);
   }
   return out;
 }
@@ -117,22 +146,32 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
   out.solved = policy.solved;
   const PolicyScore s = score(policy, problem.gamma, problem.rho);
   if (out.solved) out.us = s.us;
-  if (options.keep_policies)
+  if (options.keep_policies) {
+    out.policy_file = policy_file_name(assembly, out);
     out.policy = policy_json({options.input, assembly.parts[static_cast<std::size_t>(job.part)].name, "assembly", 0,
                               problem.gamma, problem.particles, problem.seed},
                              policy, s);
+  }
   return out;
 }
 
-/// The motion section from the plans (grouped by part, (part, subset) order) and grasp classes.
+/// A solved plan as a motion-set ingredient: the context parts it was not planned with.
+struct PlanClass {
+  PartMask lacking;
+  std::string policy;  // its policy file, "" when none is written
+};
+
+/// The motion section from the plans (grouped by part, (part, subset) order) and grasp classes:
+/// per part one set per minimal (plan blockers | grasp blockers), described by its grasp and plan.
 relations::MotionData motion_data(std::size_t n, const std::vector<std::vector<int>>& contexts,
                                   const std::vector<PlannedSubassembly>& plans,
-                                  const std::vector<std::vector<PartMask>>& grasps) {
+                                  const std::vector<std::vector<GraspClass>>& grasps) {
   relations::MotionData data;
   data.feasible = relations::IntMatrix::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   data.set_masks.resize(n);
+  data.set_details.resize(n);
   data.uncertainty.resize(n);
-  std::vector<std::vector<PartMask>> plan_blockers(n);  // context parts each solved plan lacks
+  std::vector<std::vector<PlanClass>> plan_classes(n);
   for (const PlannedSubassembly& p : plans) {
     const auto k = static_cast<std::size_t>(p.part);
     if (!p.solved) continue;
@@ -140,25 +179,31 @@ relations::MotionData motion_data(std::size_t n, const std::vector<std::vector<i
     for (int i : p.with) set_bit(with, i);
     for (int i : contexts[k])
       if (!has_bit(with, i)) set_bit(lacking, i);
-    plan_blockers[k].push_back(lacking);
+    plan_classes[k].push_back({lacking, p.policy_file});
     data.uncertainty[k].assembly.push_back({with, p.us});
   }
   for (std::size_t k = 0; k < n; ++k) {
+    std::vector<PartMask> plan_masks;
+    for (const PlanClass& c : plan_classes[k]) plan_masks.push_back(c.lacking);
     std::vector<PartMask> blockers;
-    for (const PartMask& plan : minimal_masks(plan_blockers[k]))
-      for (const PartMask& grasp : grasps[k]) {
-        PartMask both = plan;
-        for (std::size_t w = 0; w < both.size(); ++w) both[w] |= grasp[w];
+    std::vector<relations::MotionData::SetDetail> details;
+    for (std::size_t plan : minimal_indices(plan_masks))
+      for (const GraspClass& grasp : grasps[k]) {
+        PartMask both = plan_masks[plan];
+        for (std::size_t w = 0; w < both.size(); ++w) both[w] |= grasp.blockers[w];
         blockers.push_back(std::move(both));
+        details.push_back(grasp.detail);
+        details.back().policy = plan_classes[k][plan].policy;
       }
-    for (const PartMask& b : minimal_masks(blockers)) {
+    for (std::size_t b : minimal_indices(blockers)) {
       PartMask feasible_with(words_for(n), 0);
       for (int i = 0; i < static_cast<int>(n); ++i)
-        if (i != static_cast<int>(k) && !has_bit(b, i)) {
+        if (i != static_cast<int>(k) && !has_bit(blockers[b], i)) {
           set_bit(feasible_with, i);
           data.feasible(i, static_cast<Eigen::Index>(k)) = 1;
         }
       data.set_masks[k].push_back(std::move(feasible_with));
+      data.set_details[k].push_back(details[b]);
     }
   }
   return data;
@@ -176,6 +221,13 @@ void check_options(const Algorithm2Options& a) {
   if (a.iterations < -1 || a.iterations == 0) throw InputError("--iterations: expected a positive count or -1 (none)");
   if (a.particles < 1) throw InputError("--particles: expected at least 1");
   if (a.gamma > 1.0) throw InputError("--gamma: expected a value in [0, 1]");
+}
+
+std::string policy_file_name(const geometry::Assembly& assembly, const PlannedSubassembly& plan) {
+  PartMask with(words_for(assembly.parts.size()), 0);
+  for (int i : plan.with) set_bit(with, i);
+  return assembly.parts[static_cast<std::size_t>(plan.part)].name + "_" + relations::mask_to_hex(with, assembly.parts.size()) +
+         ".json";
 }
 
 Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int part, const std::vector<int>& present) {
@@ -238,7 +290,7 @@ Algorithm2Result run_algorithm2(const geometry::Assembly& assembly, const relati
   ProductGraspOptions grasp_options;
   grasp_options.placements = options.placements;
   grasp_options.eps_c = options.eps_c;
-  const std::vector<std::vector<PartMask>> grasps = grasp_blockers(assembly, product_grasps(assembly, cell, all, grasp_options));
+  const std::vector<std::vector<GraspClass>> grasps = grasp_classes(assembly, product_grasps(assembly, cell, all, grasp_options));
   for (std::size_t k = 0; k < n; ++k)
     if (grasps[k].empty() && k != assembly.base_index())
       result.warnings.push_back("part '" + assembly.parts[k].name + "': no grasp usable at any placement");

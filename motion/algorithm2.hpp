@@ -50,7 +50,11 @@ struct PlannedSubassembly {
   bool solved = false;
   double us = 1.0;        ///< SPEC 5.7 score when solved
   std::string policy;     ///< asmplan.policy text (Algorithm2Options::keep_policies), else empty
+  std::string policy_file;  ///< its file name (policy_file_name) when `policy` is kept, else empty
 };
+
+/// `<part>_<subassembly as hex mask>.json`: the policy file of one planned (part, subassembly).
+std::string policy_file_name(const geometry::Assembly& assembly, const PlannedSubassembly& plan);
 
 struct Algorithm2Result {
   relations::MotionData motion;
@@ -82,7 +86,7 @@ Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int p
  * so the output does not depend on the thread count when `iterations` ends the plans), and the
  * motion section: motion set = (placement, grasp class, largest solved subassembly), feasible with
  * every part outside its blockers (the context parts it was not planned with and the parts its
- * grasp hits). pick and transport are not planned (motion/tasks.hpp builds the assembly task
+ * grasp hits), described in set_details by its placement, tool, grasp and policy file. pick and transport are not planned (motion/tasks.hpp builds the assembly task
  * only) and score 1, the US of a contact-free motion (SPEC 5.7).
  * @pre relations describe `assembly` (same parts, same order).
  */

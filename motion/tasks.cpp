@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
+#include "motion/placements.hpp"
 #include "motion/scenes.hpp"
+#include "motion/tools.hpp"
 
 namespace asmplan::motion {
 
@@ -34,7 +36,116 @@ double engagement(const CollisionWorld& world, const MovingBody& body, const geo
   return width;
 }
 
+/// The box of `box` moved by T (its eight corners).
+Eigen::AlignedBox3d posed_box(const Eigen::AlignedBox3d& box, const Eigen::Isometry3d& T) {
+  Eigen::AlignedBox3d out;
+  for (int c = 0; c < 8; ++c) out.extend(T * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  return out;
+}
+
+Eigen::AlignedBox3d grown(const Eigen::AlignedBox3d& box, double margin) {
+  return Eigen::AlignedBox3d(box.min().array() - margin, box.max().array() + margin);
+}
+
+/// The part's tray and its resting pose T_WA there. @throws std::invalid_argument without one.
+const Tray& tray_pose(const Cell& cell, const geometry::Part& part, Eigen::Isometry3d& T_WA) {
+  Eigen::Isometry3d T_TA;
+  const int tray = cell.tray_of(part.name, &T_TA);
+  if (tray < 0) throw std::invalid_argument("tool task: part '" + part.name + "' is in no tray of the cell");
+  const Tray& t = cell.trays[static_cast<std::size_t>(tray)];
+  T_WA = t.T_WT * T_TA;
+  return t;
+}
+
+/// The open tool of a grasp (SPEC 5.2: the gripper's pads opened as for the grasp check).
+MovingBody open_tool(const Cell& cell, const Grasp& grasp, double open_clearance) {
+  if (grasp.tool == Tool::screwdriver) return Screwdriver(cell.screwdriver).body();
+  const Gripper gripper(cell.gripper);
+  return gripper.body(std::min(gripper.spec().stroke, grasp.width + 2.0 * open_clearance));
+}
+
+/// The tool closed on the part it holds, the part attached at T_GP = T_AG^-1 (SPEC 5.4).
+MovingBody holding_tool(const Cell& cell, const Grasp& grasp, const ShapePtr& part) {
+  if (grasp.tool == Tool::screwdriver) return Screwdriver(cell.screwdriver).body(part, grasp.T_AG.inverse());
+  return Gripper(cell.gripper).body(grasp.width, part, grasp.T_AG.inverse());
+}
+
+void check_part(const geometry::Assembly& assembly, int part) {
+  if (part < 0 || static_cast<std::size_t>(part) >= assembly.parts.size())
+    throw std::invalid_argument("tool task: bad part index");
+}
+
 }  // namespace
+
+PlanningProblem pick_task(const geometry::Assembly& assembly, const Cell& cell, int part, const Grasp& grasp,
+                          const ToolTaskOptions& options, TaskWorld& world) {
+  check_part(assembly, part);
+  const geometry::Part& moving = assembly.parts[static_cast<std::size_t>(part)];
+  Eigen::Isometry3d T_WA;
+  const Tray& tray = tray_pose(cell, moving, T_WA);
+  world.shapes = part_shapes(assembly);
+  const std::vector<StaticBody> cell_static = cell_bodies(cell);
+  world.world = std::make_unique<CollisionWorld>(tray_scene(cell, cell_static, assembly, world.shapes), default_eps_c(moving));
+
+  PlanningProblem p;
+  p.world = world.world.get();
+  p.body = open_tool(cell, grasp, options.open_clearance);
+  p.goal = T_WA * grasp.T_AG;
+  p.start = p.goal;
+  p.start.translation() -= options.approach * p.goal.linear().col(2);
+  const Eigen::AlignedBox3d tray_box(
+      Eigen::Vector3d(-0.5 * tray.pocket.x() - tray.wall, -0.5 * tray.pocket.y() - tray.wall, -tray.floor),
+      Eigen::Vector3d(0.5 * tray.pocket.x() + tray.wall, 0.5 * tray.pocket.y() + tray.wall, tray.pocket.z()));
+  Eigen::AlignedBox3d box = posed_box(moving.bbox, T_WA).extend(posed_box(tray_box, tray.T_WT));
+  box.extend(p.start.translation());
+  box.extend(p.goal.translation());
+  p.workspace = grown(box, options.margin);
+  p.goal_contact = p.world->contact_state(p.body, p.goal);
+  p.rho = 0.5 * moving.bbox.sizes().norm();
+  p.gamma = options.gamma_pick;
+  return p;
+}
+
+PlanningProblem transport_task(const geometry::Assembly& assembly, const Cell& cell, int part, const Grasp& grasp,
+                               const std::vector<bool>& present, int placement, const AssemblyTaskOptions& assembly_options,
+                               const ToolTaskOptions& options, TaskWorld& world) {
+  check_part(assembly, part);
+  const geometry::Part& moving = assembly.parts[static_cast<std::size_t>(part)];
+  const std::vector<Placement> fixture = placements(assembly.parts[assembly.base_index()], placement + 1);
+  if (placement < 0 || static_cast<std::size_t>(placement) >= fixture.size())
+    throw std::invalid_argument("transport_task: the base part has no placement " + std::to_string(placement));
+  const Eigen::Isometry3d T_WA = cell.fixture.T_WX * fixture[static_cast<std::size_t>(placement)].T_X_A;
+  // The pre-insertion pose of the part in A: the assembly task's start (same subassembly, same rule).
+  TaskWorld assembly_world;
+  const Eigen::Isometry3d pre_insertion = assembly_task(assembly, part, present, assembly_options, assembly_world).start;
+
+  Eigen::Isometry3d T_WA_tray;
+  const Tray& tray = tray_pose(cell, moving, T_WA_tray);
+  world.shapes = part_shapes(assembly);
+  const std::vector<StaticBody> cell_static = cell_bodies(cell);
+  std::vector<StaticBody> bodies = tray_scene(cell, cell_static, assembly, world.shapes);
+  bodies.erase(bodies.begin() + static_cast<std::ptrdiff_t>(cell_static.size()) + part);  // the part is in the tool
+  const std::vector<StaticBody> on_fixture = fixture_scene(cell_static, world.shapes, present, T_WA);
+  bodies.insert(bodies.end(), on_fixture.begin() + static_cast<std::ptrdiff_t>(cell_static.size()), on_fixture.end());
+  world.world = std::make_unique<CollisionWorld>(std::move(bodies), default_eps_c(moving));
+
+  PlanningProblem p;
+  p.world = world.world.get();
+  p.body = holding_tool(cell, grasp, world.shapes[static_cast<std::size_t>(part)]);
+  const Eigen::AlignedBox3d in_tray = posed_box(moving.bbox, T_WA_tray);
+  const double rim = (tray.T_WT * Eigen::Vector3d(0.0, 0.0, tray.pocket.z())).z();
+  p.start = T_WA_tray * grasp.T_AG;
+  p.start.translation().z() += std::max(0.0, rim + options.lift - in_tray.min().z());
+  p.goal = T_WA * pre_insertion * grasp.T_AG;
+  Eigen::AlignedBox3d box(p.start.translation(), p.start.translation());
+  box.extend(p.goal.translation());
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
+    if (present[i]) box.extend(posed_box(assembly.parts[i].bbox, T_WA));
+  p.workspace = grown(box, options.margin);
+  p.rho = 0.5 * moving.bbox.sizes().norm();
+  p.gamma = options.gamma_transport;
+  return p;
+}
 
 PlanningProblem assembly_task(const geometry::Assembly& assembly, int part, const std::vector<bool>& present,
                               const AssemblyTaskOptions& options, TaskWorld& world) {

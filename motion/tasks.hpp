@@ -1,11 +1,15 @@
 #pragma once
-/// Planning tasks of SPEC 5.8 for one part. Implemented so far: the assembly task with the
-/// held part as the moving body (the tool is not attached yet; picking and transport, which
-/// need the cell's trays and a grasp, are not built).
+/// Planning tasks of SPEC 5.8 for one part: picking (the open tool onto its grasp in the part's
+/// tray), transport (tool and held part from above the tray to the pre-insertion pose at a
+/// fixture placement) and assembly (the part from its pre-insertion pose to its assembled pose;
+/// here the part alone is the moving body, in the product frame A: the tool is not attached to
+/// it yet, and the placement, a rigid turn of everything present, does not change it).
 #include <Eigen/Geometry>
 #include <vector>
 
 #include "geometry/assembly.hpp"
+#include "motion/cell.hpp"
+#include "motion/grasps.hpp"
 #include "motion/planners/planner.hpp"
 
 namespace asmplan::motion {
@@ -37,6 +41,43 @@ struct TaskWorld {
  */
 PlanningProblem assembly_task(const geometry::Assembly& assembly, int part, const std::vector<bool>& present,
                               const AssemblyTaskOptions& options, TaskWorld& world);
+
+struct ToolTaskOptions {
+  double approach = 50.0;  ///< pick: the start this far back from the grasp along the approach axis z_G, mm
+  double lift = 10.0;      ///< transport: the held part's lowest point this far above its tray's rim at the start, mm
+  double margin = 50.0;    ///< workspace: the box around the task's poses and bodies grown by this, mm
+  double gamma_pick = 0.95, gamma_transport = 0.0;  ///< gamma^p, gamma^t (SPEC 5.8)
+  /// The open gripper's pads: min(stroke, width + 2 this) apart (GraspOptions::open_clearance).
+  double open_clearance = GraspOptions{}.open_clearance;
+};
+
+/**
+ * The picking task (SPEC 5.8) of `part` by `grasp` (T_AG, motion/grasps.hpp): the cell with every
+ * part resting in its tray (tray_scene); the moving body the open tool (gripper pads open as for
+ * the grasp check, or the screwdriver); the goal the tool's TCP at the grasp, T_WT T_TA T_AG; the
+ * start that pose moved `approach` back along its approach axis z_G; the workspace the box around
+ * the part, its tray and the start, grown by `margin`; the goal contact state the tool's contacts
+ * at the goal; rho half the part's box diagonal; gamma^p.
+ * @throws std::invalid_argument when `part` is out of range or in no tray of `cell`.
+ */
+PlanningProblem pick_task(const geometry::Assembly& assembly, const Cell& cell, int part, const Grasp& grasp,
+                          const ToolTaskOptions& options, TaskWorld& world);
+
+/**
+ * The transport task (SPEC 5.8) of `part` held by `grasp` into the subassembly `present` on the
+ * fixture at placement `placement` (placements(base), SPEC 5.3; A at T_WA = T_WX T_X_A): the cell
+ * with the other parts in their trays and the present parts at T_WA; the moving body the tool
+ * closed on the part (gripper pads grasp.width apart) with the part attached at T_GP = T_AG^-1;
+ * the start the picking goal lifted until the part's lowest point is `lift` above its tray's rim;
+ * the goal the tool where the part is at its pre-insertion pose (assembly_task's start, with
+ * `assembly_options`) at T_WA; no goal contact; the workspace the box around both poses and the
+ * subassembly, grown by `margin`; gamma^t.
+ * @throws std::invalid_argument for a bad part, a part in no tray, a present moving part, or a
+ * placement the base part does not have.
+ */
+PlanningProblem transport_task(const geometry::Assembly& assembly, const Cell& cell, int part, const Grasp& grasp,
+                               const std::vector<bool>& present, int placement, const AssemblyTaskOptions& assembly_options,
+                               const ToolTaskOptions& options, TaskWorld& world);
 
 /// Whether the problem's start pose collides (the straight approach into the part's fit is
 /// blocked by a present part, assembly_task): no plan can begin there.

@@ -126,6 +126,19 @@ struct MotionData {
     std::vector<AssemblyScore> assembly;
   };
   std::vector<Scores> uncertainty;  ///< empty when no uncertainty data, else one per part
+  /// What motion set s of part k is, so that a plan can say how to execute it (plan.json steps):
+  /// the fixture placement (SPEC 5.3), the tool, the grasp T_AG (tool TCP in the part frame A,
+  /// motion/grasps.hpp) and the asmplan.policy file of the assembly plan it uses ("" when none was
+  /// written).
+  struct SetDetail {
+    int placement = 0;
+    std::string tool;
+    Eigen::Vector3d grasp_translation = Eigen::Vector3d::Zero();                ///< mm
+    Eigen::Vector4d grasp_quaternion = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);    ///< w, x, y, z
+    std::string policy;
+  };
+  /// set_details[k][s] describes set_masks[k][s]; empty when not given.
+  std::vector<std::vector<SetDetail>> set_details;
 };
 
 /// How the contact tolerance was set (SPEC 3: one value per assembly, overridable).

@@ -432,10 +432,42 @@ void read_removal(const Reader& r, const json& doc, RelationSet& rs) {
   }
 }
 
+/// motion.set_details: one entry per motion set of `sets` (which must be given), docs/formats.md.
+void read_set_details(const Reader& r, const json& details, MotionData& data) {
+  if (data.set_masks.empty()) r.fail("motion.set_details", "is given without motion.sets");
+  r.expect_size(details, "motion.set_details", data.set_masks.size(), "one list per part");
+  for (std::size_t k = 0; k < data.set_masks.size(); ++k) {
+    const std::string field = index_field("motion.set_details", k);
+    r.expect_size(details[k], field, data.set_masks[k].size(), "one entry per motion set of motion.sets");
+    std::vector<MotionData::SetDetail> list;
+    for (std::size_t s = 0; s < details[k].size(); ++s) {
+      const std::string sf = index_field(field, s);
+      const json& e = details[k][s];
+      r.expect_object(e, sf, {"placement", "tool", "grasp", "policy"});
+      MotionData::SetDetail d;
+      d.placement = r.integer_in(r.member(e, sf, "placement"), sf + ".placement", 0, 1 << 20);
+      d.tool = r.string(r.member(e, sf, "tool"), sf + ".tool");
+      if (d.tool != "gripper" && d.tool != "screwdriver") r.fail(sf + ".tool", "must be \"gripper\" or \"screwdriver\"");
+      const json& grasp = r.member(e, sf, "grasp");
+      r.expect_object(grasp, sf + ".grasp", {"translation", "quaternion"});
+      d.grasp_translation = r.vec3(r.member(grasp, sf + ".grasp", "translation"), sf + ".grasp.translation");
+      const json& q = r.member(grasp, sf + ".grasp", "quaternion");
+      r.expect_size(q, sf + ".grasp.quaternion", 4, "w, x, y, z");
+      for (Eigen::Index c = 0; c < 4; ++c)
+        d.grasp_quaternion[c] = r.number(q[static_cast<std::size_t>(c)], index_field(sf + ".grasp.quaternion", static_cast<std::size_t>(c)));
+      if (std::abs(d.grasp_quaternion.norm() - 1.0) > 1e-6) r.fail(sf + ".grasp.quaternion", "must have unit length");
+      const json& policy = r.member(e, sf, "policy");
+      if (!policy.is_null()) d.policy = r.string(policy, sf + ".policy");
+      list.push_back(std::move(d));
+    }
+    data.set_details.push_back(std::move(list));
+  }
+}
+
 void read_motion(const Reader& r, const json& doc, RelationSet& rs) {
   const json* motion = r.optional_member(doc, "motion");
   if (motion == nullptr) return;
-  r.expect_object(*motion, "motion", {"feasible", "sets", "uncertainty"});
+  r.expect_object(*motion, "motion", {"feasible", "sets", "uncertainty", "set_details"});
   const int n = rs.size();
   const auto parts = static_cast<std::size_t>(n);
   MotionData data;
@@ -474,6 +506,7 @@ void read_motion(const Reader& r, const json& doc, RelationSet& rs) {
       data.uncertainty.push_back(std::move(scores));
     }
   }
+  if (const json* details = r.optional_member(*motion, "set_details")) read_set_details(r, *details, data);
   rs.motion = std::move(data);
 }
 
@@ -562,6 +595,21 @@ json motion_json(const MotionData& m, std::size_t parts) {
       scores.push_back({{"pick", s.pick}, {"transport", s.transport}, {"assembly", std::move(assembly)}});
     }
     out["uncertainty"] = std::move(scores);
+  }
+  if (!m.set_details.empty()) {
+    json details = json::array();
+    for (const auto& part_details : m.set_details) {
+      json list = json::array();
+      for (const auto& d : part_details)
+        list.push_back({{"placement", d.placement},
+                        {"tool", d.tool},
+                        {"grasp", {{"translation", vec3_json(d.grasp_translation)},
+                                   {"quaternion", json::array({d.grasp_quaternion[0], d.grasp_quaternion[1],
+                                                               d.grasp_quaternion[2], d.grasp_quaternion[3]})}}},
+                        {"policy", d.policy.empty() ? json(nullptr) : json(d.policy)}});
+      details.push_back(std::move(list));
+    }
+    out["set_details"] = std::move(details);
   }
   return out;
 }

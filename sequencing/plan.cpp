@@ -62,7 +62,53 @@ json statistics_json(const AssemblyProblem& problem, const TrialsResult& result)
   return out;
 }
 
-json steps_json(const AssemblyProblem& problem, const Order& order) {
+bool mask_has(const relations::PartMask& mask, int part) {
+  return (mask[static_cast<std::size_t>(part) / 64] >> (part % 64)) & 1U;
+}
+
+/// A grasp T_AG as {"translation": [x, y, z] mm, "quaternion": [w, x, y, z]}.
+json grasp_json(const relations::MotionData::SetDetail& d) {
+  return {{"translation", json::array({d.grasp_translation.x(), d.grasp_translation.y(), d.grasp_translation.z()})},
+          {"quaternion", json::array({d.grasp_quaternion[0], d.grasp_quaternion[1], d.grasp_quaternion[2], d.grasp_quaternion[3]})}};
+}
+
+/// How the part at `position` of `order` is assembled (SPEC 4.1 eq. 2, 5.8): the first of its
+/// motion sets feasible with every earlier part, with its placement, tool, grasp and policy file
+/// when the motion section describes its sets; when none is, `set` null and `blocked_by` the
+/// earlier parts outside the set that leaves the fewest of them out (the culprits; every earlier
+/// part when the part has no set). null for the base and without motion sets.
+json step_motion_json(const AssemblyProblem& problem, const Order& order, std::size_t position) {
+  const auto& motion = problem.relations().motion;
+  if (position == 0 || !motion || motion->set_masks.empty()) return nullptr;
+  const auto k = static_cast<std::size_t>(order[position]);
+  const auto& sets = motion->set_masks[k];
+  std::vector<int> best_missing;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    std::vector<int> missing;
+    for (std::size_t q = 0; q < position; ++q)
+      if (!mask_has(sets[s], order[q])) missing.push_back(order[q]);
+    if (missing.empty()) {
+      json out = {{"set", s}};
+      if (!motion->set_details.empty()) {
+        const auto& d = motion->set_details[k][s];
+        out["placement"] = d.placement;
+        out["tool"] = d.tool;
+        out["grasp"] = grasp_json(d);
+        out["policy"] = d.policy.empty() ? json(nullptr) : json(d.policy);
+      }
+      return out;
+    }
+    if (s == 0 || missing.size() < best_missing.size()) best_missing = std::move(missing);
+  }
+  if (sets.empty()) best_missing.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(position));
+  json blocked = json::array();
+  for (int i : best_missing) blocked.push_back(name_of(problem, i));
+  return {{"set", nullptr}, {"blocked_by", std::move(blocked)}};
+}
+
+}  // namespace
+
+json plan_steps_json(const AssemblyProblem& problem, const Order& order) {
   const auto& rs = problem.relations();
   json steps = json::array();
   PartSet earlier(problem.parts());
@@ -88,11 +134,14 @@ json steps_json(const AssemblyProblem& problem, const Order& order) {
       if (v.motion) violated.push_back("motion");
     }
     step["violates"] = std::move(violated);
+    step["motion"] = step_motion_json(problem, order, p);
     steps.push_back(std::move(step));
     earlier.insert(k);
   }
   return steps;
 }
+
+namespace {
 
 std::string number_text(double value) {
   char buffer[32];
@@ -150,7 +199,7 @@ json plan_json(const AssemblyProblem& problem, const relations::PartGraph& graph
                    {"break_and_join", options.rates.break_and_join}};
   plan["statistics"] = statistics_json(problem, result);
   plan["pareto_size"] = result.pareto.size();
-  plan["steps"] = steps_json(problem, best.order);
+  plan["steps"] = plan_steps_json(problem, best.order);
   json warnings = json::array();
   for (const auto& w : problem.warnings()) warnings.push_back(w);
   plan["warnings"] = std::move(warnings);

@@ -1,5 +1,5 @@
 #pragma once
-/// The outputs of asm-sequence: plan.json ("asmplan.plan", version 1) and pareto.csv, both
+/// The outputs of asm-sequence: plan.json ("asmplan.plan", version 2: steps carry their motion) and pareto.csv, both
 /// documented in docs/formats.md.
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,13 +13,18 @@
 namespace asmplan::sequencing {
 
 inline constexpr const char* kPlanFormat = "asmplan.plan";
-inline constexpr int kPlanVersion = 1;
+inline constexpr int kPlanVersion = 2;
 
 /// The insertion direction of the part at `position` of `order`: the first of its removal
 /// directions free w.r.t. all earlier parts, negated; nullopt for the base, without removal data,
 /// or when no single direction is free from all of them (possible under pairwise feasibility).
 std::optional<Eigen::Vector3d> insertion_direction(const relations::RelationSet& relations, const Order& order,
                                                    std::size_t position);
+
+/// plan.json's `steps` for `order` (docs/formats.md): per part its label, the earlier parts it
+/// touches, its constraint, insertion direction, violated constraints and its motion (the set
+/// used: placement, tool, grasp, policy file; or the earlier parts that block it).
+nlohmann::json plan_steps_json(const AssemblyProblem& problem, const Order& order);
 
 /// plan.json for a finished run. `source` is the relations file name recorded in the plan.
 nlohmann::json plan_json(const AssemblyProblem& problem, const relations::PartGraph& graph, const TrialOptions& options,

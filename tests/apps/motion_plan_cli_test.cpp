@@ -124,8 +124,10 @@ TEST_F(MotionPlanCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   expect_bad_input("plan " + in + " --part P99 -o p.json", "--part: no part named \"P99\" in the assembly");
   expect_bad_input("plan " + in + " --part P2 --with P1,P99 -o p.json", "--with: no part named \"P99\"");
   expect_bad_input("plan " + in + " --part P2 --with P2 -o p.json", "--with: the moving part \"P2\"");
-  expect_bad_input("plan " + in + " --part P2 --task pick -o p.json", "--task: \"pick\" is not built yet");
-  expect_bad_input("plan " + in + " --part P2 --placement 1 -o p.json", "--placement: only 0");
+  expect_bad_input("plan " + in + " --part P2 --task grab -o p.json", "--task: expected pick, transport or assembly, got \"grab\"");
+  expect_bad_input("plan " + in + " --part P2 --placement -1 -o p.json", "--placement: expected a placement index >= 0");
+  expect_bad_input("plan " + in + " --part P2 --task transport --placement 99 -o p.json", "--placement: the base part has");
+  expect_bad_input("plan " + in + " --part P2 --task pick --grasp 100000 -o p.json", "--grasp: part \"P2\" has");
   expect_bad_input("plan " + in + " --part P2 --planner prm -o p.json", "--planner: unknown planner \"prm\"");
   expect_bad_input("plan " + in + " --part P2 --particles 0 -o p.json", "--particles: expected at least 1");
   expect_bad_input("plan " + in + " --part P2 --particles many -o p.json", "--particles");

@@ -48,7 +48,7 @@ TEST_F(SequenceCli, WritesPlanAndParetoFront) {
   EXPECT_THAT(r.err, HasSubstr("asm-sequence: 20/20 trials, 100.0 % available\n"));
   const auto plan = nlohmann::json::parse(slurp(work("plan.json")));
   EXPECT_EQ(plan["format"], "asmplan.plan");
-  EXPECT_EQ(plan["version"], 1);
+  EXPECT_EQ(plan["version"], 2);
   EXPECT_TRUE(plan["available"].get<bool>());
   EXPECT_EQ(plan["order"].size(), 14U);
   EXPECT_EQ(plan["order"][0], "body");

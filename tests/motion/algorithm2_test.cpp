@@ -10,6 +10,7 @@
 #include "datasets/csg.hpp"
 #include "motion/algorithm2.hpp"
 #include "relations/relations_io.hpp"
+#include "sequencing/plan.hpp"
 #include "world_fixtures.hpp"
 
 namespace asmplan::motion {
@@ -30,6 +31,8 @@ struct CappedBlock {
       relations.parts.push_back({i, assembly.parts[static_cast<std::size_t>(i)].name, "graspable", i == 0, {}, 0.0});
     relations.contact = relations::IntMatrix::Zero(3, 3);
     relations.contact(0, 1) = relations.contact(1, 0) = 1;  // P stands on B's pocket floor; C touches nothing
+    relations.free = relations::IntMatrix::Ones(3, 3);  // straight removal is not what is tested here
+    relations.doc = relations::IntMatrix::Zero(3, 3);
   }
 };
 
@@ -89,6 +92,44 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
   EXPECT_EQ(r.motion.uncertainty[P].assembly[1].with, (relations::PartMask{1u << B}));
   EXPECT_EQ(r.motion.uncertainty[P].assembly[2].with, (relations::PartMask{1u << C}));
   EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].assembly[1].score, 1.0);
+}
+
+TEST(Algorithm2, ThePlanSaysWhichMotionSetEachStepUsesAndWhatBlocksOne) {
+  const CappedBlock product;
+  Algorithm2Options options = quick_options();
+  options.keep_policies = true;
+  relations::RelationSet rs = product.relations;
+  rs.motion = run_algorithm2(product.assembly, product.relations, default_cell(product.assembly), options).motion;
+  // The section's set details survive relations.json (write, read).
+  rs = relations::relations_from_json(relations::to_json(rs), "relations.json");
+  const sequencing::AssemblyProblem problem(rs, {sequencing::Feasibility::strict, {sequencing::ObjectiveKind::difficulty}});
+
+  // B, P, C: P uses a set planned with B present, so its policy is P's plan into {B}; C's plan
+  // had an empty context. Both are taken by the gripper at a placement of the 2 computed.
+  const nlohmann::json good = sequencing::plan_steps_json(problem, {B, P, C});
+  EXPECT_TRUE(good[0]["motion"].is_null());  // the base
+  for (int step : {1, 2}) {
+    const nlohmann::json& m = good[step]["motion"];
+    EXPECT_TRUE(m["set"].is_number()) << m;
+    EXPECT_EQ(m["tool"], "gripper");
+    EXPECT_GE(m["placement"].get<int>(), 0);
+    EXPECT_LT(m["placement"].get<int>(), 2);
+    const Eigen::Vector4d q(m["grasp"]["quaternion"][0].get<double>(), m["grasp"]["quaternion"][1].get<double>(),
+                            m["grasp"]["quaternion"][2].get<double>(), m["grasp"]["quaternion"][3].get<double>());
+    EXPECT_NEAR(q.norm(), 1.0, 1e-9);
+  }
+  EXPECT_TRUE(good[1]["violates"].empty());
+  EXPECT_EQ(good[2]["violates"], nlohmann::json::array({"connection"}));  // C touches nothing (eq. 3); motion is fine
+  EXPECT_EQ(good[1]["motion"]["policy"], "P_1.json");  // P planned with B (bit 0)
+  EXPECT_EQ(good[2]["motion"]["policy"], "C_0.json");
+  // P's grasp is one the open gripper fits at B's top: its TCP above B's top face (z = 0).
+  EXPECT_GT(good[1]["motion"]["grasp"]["translation"][2].get<double>(), 0.0);
+
+  // B, C, P: no set of P is feasible with both; the nearest one lacks only C, the culprit.
+  const nlohmann::json bad = sequencing::plan_steps_json(problem, {B, C, P});
+  EXPECT_EQ(bad[2]["violates"], nlohmann::json::array({"motion"}));
+  EXPECT_TRUE(bad[2]["motion"]["set"].is_null());
+  EXPECT_EQ(bad[2]["motion"]["blocked_by"], nlohmann::json::array({"C"}));
 }
 
 TEST(Algorithm2, TheSameSeedGivesTheSameSectionOnOneAndTwoThreads) {

@@ -1,13 +1,17 @@
-// The assembly task (SPEC 5.8) on the Factory round peg and on the chainsaw's P2, P3 and P14 in
+// The picking and transport tasks (SPEC 5.8) on a block on a plate in the default cell, and the
+// assembly task (SPEC 5.8) on the Factory round peg and on the chainsaw's P2, P3 and P14 in
 // the product's order, planned by RRT-Connect, and the asmplan.policy files written from them.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <numbers>
 
 #include "geometry/load.hpp"
 #include "motion/policy_io.hpp"
+#include "motion/placements.hpp"
 #include "motion/tasks.hpp"
+#include "world_fixtures.hpp"
 
 namespace asmplan::motion {
 namespace {
@@ -91,6 +95,96 @@ TEST(AssemblyTask, ChainsawMotorCoverAndMotorCoverInTheProductsOrder) {
     expect_pre_insertion(p);
     plan_and_check(p, part);
   }
+}
+
+/// A 30 mm block P on a 100 mm plate B (the base), in the default cell.
+geometry::Assembly block_on_plate() {
+  geometry::Assembly a;
+  a.parts = {testing::box_part("B", {-50, -50, -10}, {50, 50, 0}), testing::box_part("P", {-15, -15, 0}, {15, 15, 30})};
+  a.parts[0].is_base = true;
+  return a;
+}
+
+/// P's best grasp that is collision-free in its tray (no arm check: the tasks do not need one).
+Grasp tray_grasp(const geometry::Assembly& a, const Cell& cell) {
+  const Gripper gripper(cell.gripper);
+  TaskWorld probe;
+  for (const Grasp& g : gripper_candidates(a.parts[1], gripper)) {
+    const PlanningProblem p = pick_task(a, cell, 1, g, {}, probe);
+    if (!p.world->colliding(p.body, p.goal) && !p.world->colliding(p.body, p.start)) return g;
+  }
+  throw std::logic_error("no grasp of P fits its tray");
+}
+
+void expect_same_pose(const Isometry3d& a, const Isometry3d& b) {
+  EXPECT_LT((a.translation() - b.translation()).norm(), 1e-9);
+  EXPECT_LT((a.linear() - b.linear()).norm(), 1e-9);
+}
+
+TEST(PickTask, TheOpenGripperFromFiftyMillimetresBackOntoTheGraspInTheTray) {
+  const geometry::Assembly a = block_on_plate();
+  const Cell cell = default_cell(a);
+  const Grasp grasp = tray_grasp(a, cell);
+  TaskWorld world;
+  const PlanningProblem p = pick_task(a, cell, 1, grasp, {}, world);
+  Isometry3d T_TA;
+  const int tray = cell.tray_of("P", &T_TA);
+  ASSERT_GE(tray, 0);
+  expect_same_pose(p.goal, cell.trays[static_cast<std::size_t>(tray)].T_WT * T_TA * grasp.T_AG);
+  // The start: 50 mm back along the approach axis, same orientation.
+  EXPECT_NEAR((p.start.translation() - p.goal.translation()).dot(-p.goal.linear().col(2)), 50.0, 1e-9);
+  EXPECT_NEAR((p.start.translation() - p.goal.translation()).norm(), 50.0, 1e-9);
+  EXPECT_TRUE(p.workspace.contains(p.start.translation()));
+  EXPECT_TRUE(p.workspace.contains(p.goal.translation()));
+  EXPECT_EQ(p.body.links.size(), 3u);  // palm and two fingers, nothing held
+  EXPECT_DOUBLE_EQ(p.gamma, 0.95);
+  auto planner = make_planner("rrtconnect");
+  planner->setup(p);
+  EXPECT_TRUE(planner->solve(Termination::iterations(2000)).solved);
+}
+
+TEST(TransportTask, ThePartInTheGripperFromAboveItsTrayToItsPreInsertionPoseAtEachPlacement) {
+  const geometry::Assembly a = block_on_plate();
+  const Cell cell = default_cell(a);
+  const Grasp grasp = tray_grasp(a, cell);
+  TaskWorld assembly_world;
+  const Isometry3d pre_insertion = assembly_task(a, 1, {true, false}, {}, assembly_world).start;
+  const std::vector<Placement> fixture = placements(a.parts[0], 2);
+  ASSERT_EQ(fixture.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    TaskWorld world;
+    const PlanningProblem p = transport_task(a, cell, 1, grasp, {true, false}, k, {}, {}, world);
+    // The held part is the body's last link, at T_AG^-1 from the TCP: at the goal it is at its
+    // pre-insertion pose in the product on the fixture at placement k.
+    ASSERT_EQ(p.body.links.size(), 4u);
+    const Isometry3d T_WA = cell.fixture.T_WX * fixture[static_cast<std::size_t>(k)].T_X_A;
+    expect_same_pose(p.goal * p.body.links.back().T_BL, T_WA * pre_insertion);
+    // At the start it is above its tray by 10 mm: its lowest point 10 mm over the rim.
+    Isometry3d T_TA;
+    const Tray& tray = cell.trays[static_cast<std::size_t>(cell.tray_of("P", &T_TA))];
+    const Isometry3d held = p.start * p.body.links.back().T_BL;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Vector3d& v : a.parts[1].mesh.vertices) lowest = std::min(lowest, (held * v).z());
+    EXPECT_NEAR(lowest, (tray.T_WT * Vector3d(0, 0, tray.pocket.z())).z() + 10.0, 1e-9);
+    EXPECT_LT((held.linear() - (tray.T_WT * T_TA).linear()).norm(), 1e-9);  // lifted, not turned
+    EXPECT_DOUBLE_EQ(p.gamma, 0.0);
+    EXPECT_FALSE(p.world->colliding(p.body, p.start)) << k;
+    if (k == 1) {
+      // Placement 1 rests the plate on its top face: P's pre-insertion pose, above the plate in A,
+      // is then below it, inside the fixture, and no transport can end there.
+      EXPECT_LT((fixture[1].down_A - Vector3d::UnitZ()).norm(), 1e-9);
+      EXPECT_TRUE(p.world->colliding(p.body, p.goal));
+      continue;
+    }
+    EXPECT_FALSE(p.world->colliding(p.body, p.goal));
+    auto planner = make_planner("rrtconnect");
+    planner->setup(p);
+    EXPECT_TRUE(planner->solve(Termination::iterations(4000)).solved);
+  }
+  // The two placements put the part's pre-insertion pose in different places.
+  TaskWorld w0, w1;
+  EXPECT_GT((transport_task(a, cell, 1, grasp, {true, false}, 0, {}, {}, w0).goal.translation() -
+             transport_task(a, cell, 1, grasp, {true, false}, 1, {}, {}, w1).goal.translation()).norm(), 1.0);
 }
 
 }  // namespace
