@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
     app.add_option("--cell", o.cell, "asmplan.cell manifest (default: a cell built around the product)");
     app.add_option("--unit", o.unit, "the input's unit when its files do not say: m, cm, mm, in");
     app.add_option("--planner", o.motion.planner, "motion planner (asm-motion data)")->capture_default_str();
+    app.add_option("--fallback", o.motion.fallback, "motion planner deciding feasibility when --planner fails")->capture_default_str();
     app.add_option("--placements", o.motion.placements, "fixture placements N^f")->capture_default_str();
     app.add_option("--max-context", o.motion.max_context, "parts in a motion context at most")->capture_default_str();
     app.add_option("--iterations", o.motion.iterations, "expansions per motion plan, -1 none")->capture_default_str();

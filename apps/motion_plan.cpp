@@ -109,6 +109,8 @@ int run_plan(const PlanOptions& o) {
   const int moving = part_index(assembly, o.part, "--part");
   motion::TaskWorld world;
   motion::PlanningProblem problem = task_problem(o, assembly, moving, world);
+  if (motion::blocked_start(problem))
+    std::cerr << "asm-motion: warning: the start pose of " << o.part << " collides (asm-motion data does not plan such a task)\n";
   if (o.gamma >= 0.0) problem.gamma = o.gamma;
   problem.particles = o.particles;
   problem.seed = seed;

@@ -138,11 +138,19 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
   // A start inside a present part (the straight approach into the fit is blocked, tasks.hpp) is
   // no plan: planners would only spend their initial belief's redraws and every expansion on it.
   if (blocked_start(problem)) return out;
-  auto planner = make_planner(options.planner);
-  planner->setup(problem);
-  Termination termination = Termination::seconds(options.time_limit);
-  termination.max_iterations = options.iterations;
-  const Policy policy = planner->solve(termination);
+  const auto solve = [&](const std::string& name) {
+    auto planner = make_planner(name);
+    planner->setup(problem);
+    Termination termination = Termination::seconds(options.time_limit);
+    termination.max_iterations = options.iterations;
+    return planner->solve(termination);
+  };
+  out.planner = options.planner;
+  Policy policy = solve(options.planner);
+  if (!policy.solved && !options.fallback.empty() && options.fallback != options.planner) {
+    out.planner = options.fallback;
+    policy = solve(options.fallback);
+  }
   out.solved = policy.solved;
   const PolicyScore s = score(policy, problem.gamma, problem.rho);
   if (out.solved) out.us = s.us;
@@ -215,6 +223,8 @@ void check_options(const Algorithm2Options& a) {
   const auto& names = planner_names();
   if (std::find(names.begin(), names.end(), a.planner) == names.end())
     throw InputError("--planner: unknown planner \"" + a.planner + "\"");
+  if (!a.fallback.empty() && std::find(names.begin(), names.end(), a.fallback) == names.end())
+    throw InputError("--fallback: unknown planner \"" + a.fallback + "\" (or \"\" for none)");
   if (a.placements < 1) throw InputError("--placements: expected at least 1, got " + std::to_string(a.placements));
   if (a.max_context < 0 || a.max_context > 16) throw InputError("--max-context: expected 0..16, got " + std::to_string(a.max_context));
   if (!(a.time_limit > 0.0)) throw InputError("--time-limit: expected a positive number of seconds");

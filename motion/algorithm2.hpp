@@ -31,6 +31,13 @@ struct Algorithm2Options {
   /// Expansions per plan; -1: none. With a limit every plan ends the same way on any machine and
   /// thread count (the time limit is then only a guard against a stuck plan).
   long iterations = 2000;
+  /// When `planner` ends unsolved, this planner (same budget, same seed) decides whether the task
+  /// is feasible at all; its plan scores US = 1, the score of a contact-free plan (SPEC 5.7). ""
+  /// for none. Why: on the chainsaw a belief planner's expansion costs 0.1-1 s (20 particles, each
+  /// swept against meshes of thousands of triangles), so in a budget that keeps Algorithm 2 at
+  /// minutes ConCERRT solved 0 of 248 tasks and X^mf forbade every order, although 147 of them
+  /// have a collision-free path; eq. 2 asks whether a motion exists, f_u how certain it is.
+  std::string fallback = "rrtconnect";
   int particles = 20;  ///< N (SPEC 5.5)
   double gamma = -1.0;  ///< CERRT weight; < 0: the task's (SPEC 5.8)
   double eps_c = 0.0;  ///< grasp worlds' contact tolerance, mm; 0: each part's default (scenes.hpp)
@@ -48,6 +55,7 @@ struct PlannedSubassembly {
   int part = 0;
   std::vector<int> with;  ///< present parts, ascending
   bool solved = false;
+  std::string planner;    ///< the planner whose policy this is (Algorithm2Options::fallback when it was used); "" when blocked
   double us = 1.0;        ///< SPEC 5.7 score when solved
   std::string policy;     ///< asmplan.policy text (Algorithm2Options::keep_policies), else empty
   std::string policy_file;  ///< its file name (policy_file_name) when `policy` is kept, else empty
@@ -65,7 +73,7 @@ struct Algorithm2Result {
 };
 
 /// Checks the options a command line sets; throws InputError naming the option (`--planner`,
-/// `--placements`, `--max-context` 0..16, `--iterations`, `--time-limit`, `--particles`, `--gamma`).
+/// `--placements`, `--fallback`, `--max-context` 0..16, `--iterations`, `--time-limit`, `--particles`, `--gamma`).
 void check_options(const Algorithm2Options& options);
 
 /// The context of part k (ascending indices): contact neighbours (relations.contact) and the

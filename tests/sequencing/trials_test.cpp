@@ -184,7 +184,7 @@ TEST(Plan, StepsNameInsertionDirectionAndTouchedParts) {
   const auto result = run_trials(problem, graph, options);
   const auto plan = plan_json(problem, graph, options, result, "small.json");
   EXPECT_EQ(plan["format"], "asmplan.plan");
-  EXPECT_EQ(plan["version"], 1);
+  EXPECT_EQ(plan["version"], 2);
   EXPECT_TRUE(plan["available"].get<bool>());
   EXPECT_EQ(plan["order"].size(), 5U);
   EXPECT_EQ(plan["order"][0], "base");
@@ -195,6 +195,7 @@ TEST(Plan, StepsNameInsertionDirectionAndTouchedParts) {
   for (std::size_t p = 1; p < 5; ++p) {
     EXPECT_FALSE(plan["steps"][p]["touches"].empty());
     EXPECT_EQ(plan["steps"][p]["insertion"].size(), 3U);
+    EXPECT_TRUE(plan["steps"][p]["motion"].is_null());  // no motion section
   }
   EXPECT_EQ(plan["statistics"]["difficulty"]["std"], 0.0);
   const std::string csv = pareto_csv(problem, result);
