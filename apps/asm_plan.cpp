@@ -94,10 +94,12 @@ int main(int argc, char** argv) {
     app.add_option("--unit", o.unit, "the input's unit when its files do not say: m, cm, mm, in");
     app.add_option("--planner", o.motion.planner, "motion planner (asm-motion data)")->capture_default_str();
     app.add_option("--fallback", o.motion.fallback, "motion planner deciding feasibility when --planner fails")->capture_default_str();
+    app.add_option("--fallback-iterations", o.motion.fallback_iterations, "expansions of the fallback planner")->capture_default_str();
     app.add_option("--placements", o.motion.placements, "fixture placements N^f")->capture_default_str();
     app.add_option("--max-context", o.motion.max_context, "parts in a motion context at most")->capture_default_str();
     app.add_option("--iterations", o.motion.iterations, "expansions per motion plan, -1 none")->capture_default_str();
     app.add_option("--time-limit", o.motion.time_limit, "seconds per motion plan (a guard)")->capture_default_str();
+    app.add_option("--particles", o.motion.particles, "particles per belief N (SPEC 5.5)")->capture_default_str();
     app.add_option("--trials", o.trials.trials, "sequencing trials T^i")->capture_default_str();
     app.add_option("--generations", o.trials.generations, "generations per trial T^g")->capture_default_str();
     app.add_option("--seed", o.motion.seed, "seed of the motion plans and the trials")->capture_default_str();

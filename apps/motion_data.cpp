@@ -104,6 +104,7 @@ Subcommand add_data_command(CLI::App& parent) {
   app->add_option("--unit", o->unit, "the input's unit when its files do not say: m, cm, mm, in");
   app->add_option("--planner", a.planner, "concerrt | cerrt | rrt | rrtconnect | rrtstar | rrtstarconnect")->capture_default_str();
   app->add_option("--fallback", a.fallback, "planner deciding feasibility when --planner fails (US 1); \"\" none")->capture_default_str();
+  app->add_option("--fallback-iterations", a.fallback_iterations, "expansions of the fallback planner, -1 none")->capture_default_str();
   app->add_option("--placements", a.placements, "fixture placements N^f (SPEC 5.3)")->capture_default_str();
   app->add_option("--max-context", a.max_context, "parts in a context at most (2^N subassemblies per part)")->capture_default_str();
   app->add_option("--time-limit", a.time_limit, "seconds per plan (a guard; --iterations ends plans reproducibly)")->capture_default_str();

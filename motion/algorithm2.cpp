@@ -138,18 +138,18 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
   // A start inside a present part (the straight approach into the fit is blocked, tasks.hpp) is
   // no plan: planners would only spend their initial belief's redraws and every expansion on it.
   if (blocked_start(problem)) return out;
-  const auto solve = [&](const std::string& name) {
+  const auto solve = [&](const std::string& name, long iterations) {
     auto planner = make_planner(name);
     planner->setup(problem);
     Termination termination = Termination::seconds(options.time_limit);
-    termination.max_iterations = options.iterations;
+    termination.max_iterations = iterations;
     return planner->solve(termination);
   };
   out.planner = options.planner;
-  Policy policy = solve(options.planner);
+  Policy policy = solve(options.planner, options.iterations);
   if (!policy.solved && !options.fallback.empty() && options.fallback != options.planner) {
     out.planner = options.fallback;
-    policy = solve(options.fallback);
+    policy = solve(options.fallback, options.fallback_iterations);
   }
   out.solved = policy.solved;
   const PolicyScore s = score(policy, problem.gamma, problem.rho);
@@ -229,6 +229,8 @@ void check_options(const Algorithm2Options& a) {
   if (a.max_context < 0 || a.max_context > 16) throw InputError("--max-context: expected 0..16, got " + std::to_string(a.max_context));
   if (!(a.time_limit > 0.0)) throw InputError("--time-limit: expected a positive number of seconds");
   if (a.iterations < -1 || a.iterations == 0) throw InputError("--iterations: expected a positive count or -1 (none)");
+  if (a.fallback_iterations < -1 || a.fallback_iterations == 0)
+    throw InputError("--fallback-iterations: expected a positive count or -1 (none)");
   if (a.particles < 1) throw InputError("--particles: expected at least 1");
   if (a.gamma > 1.0) throw InputError("--gamma: expected a value in [0, 1]");
 }

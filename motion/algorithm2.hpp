@@ -31,13 +31,14 @@ struct Algorithm2Options {
   /// Expansions per plan; -1: none. With a limit every plan ends the same way on any machine and
   /// thread count (the time limit is then only a guard against a stuck plan).
   long iterations = 2000;
-  /// When `planner` ends unsolved, this planner (same budget, same seed) decides whether the task
+  /// When `planner` ends unsolved, this planner (same seed, fallback_iterations) decides whether the task
   /// is feasible at all; its plan scores US = 1, the score of a contact-free plan (SPEC 5.7). ""
   /// for none. Why: on the chainsaw a belief planner's expansion costs 0.1-1 s (20 particles, each
   /// swept against meshes of thousands of triangles), so in a budget that keeps Algorithm 2 at
   /// minutes ConCERRT solved 0 of 248 tasks and X^mf forbade every order, although 147 of them
   /// have a collision-free path; eq. 2 asks whether a motion exists, f_u how certain it is.
   std::string fallback = "rrtconnect";
+  long fallback_iterations = 2000;  ///< the fallback's expansions (its own budget: RRT-Connect's are cheap)
   int particles = 20;  ///< N (SPEC 5.5)
   double gamma = -1.0;  ///< CERRT weight; < 0: the task's (SPEC 5.8)
   double eps_c = 0.0;  ///< grasp worlds' contact tolerance, mm; 0: each part's default (scenes.hpp)
