@@ -51,13 +51,6 @@ std::function<void(std::size_t, std::size_t, double)> progress_printer() {
   };
 }
 
-/// `<part>_<subassembly as hex mask>.json`: one file per planned (part, subassembly).
-std::string policy_file_name(const geometry::Assembly& assembly, const motion::PlannedSubassembly& p) {
-  std::vector<std::uint64_t> with((assembly.parts.size() + 63) / 64, 0);
-  for (int i : p.with) with[static_cast<std::size_t>(i) / 64] |= std::uint64_t{1} << (i % 64);
-  return assembly.parts[static_cast<std::size_t>(p.part)].name + "_" + relations::mask_to_hex(with, assembly.parts.size()) + ".json";
-}
-
 /// The inputs and options a plan's result depends on (not --threads, not the outputs).
 std::uint64_t run_key(const DataOptions& o) {
   const motion::Algorithm2Options& a = o.algorithm;
@@ -76,6 +69,8 @@ std::uint64_t run_key(const DataOptions& o) {
       .option("iterations", std::to_string(a.iterations))
       .option("particles", std::to_string(a.particles))
       .option("gamma", gamma)
+      .option("fallback", a.fallback)
+      .option("fallback-iterations", std::to_string(a.fallback_iterations))
       .option("seed", std::to_string(a.seed))
       .option("policies", o.policies.empty() ? "no" : "yes")
       .value();
@@ -118,7 +113,8 @@ int run_data(const DataOptions& o) {
   relations.motion = std::move(result.motion);
   for (const motion::PlannedSubassembly& p : result.plans) {
     if (!options.keep_policies) break;
-    const std::filesystem::path file = std::filesystem::path(o.policies) / policy_file_name(assembly, p);
+    if (p.policy_file.empty()) continue;  // a blocked start: nothing was planned
+    const std::filesystem::path file = std::filesystem::path(o.policies) / p.policy_file;
     outputs.claim(file, "--policies");
     outputs.set(file, p.policy);
   }
@@ -146,6 +142,8 @@ Subcommand add_data_command(CLI::App& parent) {
   app->add_option("--cell", o->cell, "asmplan.cell manifest (default: a cell built around the product)");
   app->add_option("--unit", o->unit, "the input's unit when its files do not say: m, cm, mm, in");
   app->add_option("--planner", a.planner, "concerrt | cerrt | rrt | rrtconnect | rrtstar | rrtstarconnect")->capture_default_str();
+  app->add_option("--fallback", a.fallback, "planner deciding feasibility when --planner fails (US 1); \"\" none")->capture_default_str();
+  app->add_option("--fallback-iterations", a.fallback_iterations, "expansions of the fallback planner, -1 none")->capture_default_str();
   app->add_option("--placements", a.placements, "fixture placements N^f (SPEC 5.3)")->capture_default_str();
   app->add_option("--max-context", a.max_context, "parts in a context at most (2^N subassemblies per part)")->capture_default_str();
   app->add_option("--time-limit", a.time_limit, "seconds per plan (a guard; --iterations ends plans reproducibly)")->capture_default_str();

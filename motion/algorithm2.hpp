@@ -32,6 +32,14 @@ struct Algorithm2Options {
   /// Expansions per plan; -1: none. With a limit every plan ends the same way on any machine and
   /// thread count (the time limit is then only a guard against a stuck plan).
   long iterations = 2000;
+  /// When `planner` ends unsolved, this planner (same seed, fallback_iterations) decides whether the task
+  /// is feasible at all; its plan scores US = 1, the score of a contact-free plan (SPEC 5.7). ""
+  /// for none. Why: on the chainsaw a belief planner's expansion costs 0.1-1 s (20 particles, each
+  /// swept against meshes of thousands of triangles), so in a budget that keeps Algorithm 2 at
+  /// minutes ConCERRT solved 0 of 248 tasks and X^mf forbade every order, although 147 of them
+  /// have a collision-free path; eq. 2 asks whether a motion exists, f_u how certain it is.
+  std::string fallback = "rrtconnect";
+  long fallback_iterations = 2000;  ///< the fallback's expansions (its own budget: RRT-Connect's are cheap)
   int particles = 20;  ///< N (SPEC 5.5)
   double gamma = -1.0;  ///< CERRT weight; < 0: the task's (SPEC 5.8)
   double eps_c = 0.0;  ///< grasp worlds' contact tolerance, mm; 0: each part's default (scenes.hpp)
@@ -49,9 +57,14 @@ struct PlannedSubassembly {
   int part = 0;
   std::vector<int> with;  ///< present parts, ascending
   bool solved = false;
+  std::string planner;    ///< the planner whose policy this is (Algorithm2Options::fallback when it was used); "" when blocked
   double us = 1.0;        ///< SPEC 5.7 score when solved
   std::string policy;     ///< asmplan.policy text (Algorithm2Options::keep_policies), else empty
+  std::string policy_file;  ///< its file name (policy_file_name) when `policy` is kept, else empty
 };
+
+/// `<part>_<subassembly as hex mask>.json`: the policy file of one planned (part, subassembly).
+std::string policy_file_name(const geometry::Assembly& assembly, const PlannedSubassembly& plan);
 
 struct Algorithm2Result {
   relations::MotionData motion;
@@ -62,7 +75,7 @@ struct Algorithm2Result {
 };
 
 /// Checks the options a command line sets; throws InputError naming the option (`--planner`,
-/// `--placements`, `--max-context` 0..16, `--iterations`, `--time-limit`, `--particles`, `--gamma`).
+/// `--placements`, `--fallback`, `--max-context` 0..16, `--iterations`, `--time-limit`, `--particles`, `--gamma`).
 void check_options(const Algorithm2Options& options);
 
 /// The context of part k (ascending indices): contact neighbours (relations.contact) and the
@@ -83,7 +96,7 @@ Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int p
  * so the output does not depend on the thread count when `iterations` ends the plans), and the
  * motion section: motion set = (placement, grasp class, largest solved subassembly), feasible with
  * every part outside its blockers (the context parts it was not planned with and the parts its
- * grasp hits). pick and transport are not planned (motion/tasks.hpp builds the assembly task
+ * grasp hits), described in set_details by its placement, tool, grasp and policy file. pick and transport are not planned (motion/tasks.hpp builds the assembly task
  * only) and score 1, the US of a contact-free motion (SPEC 5.7).
  * The plans are parallel::distribute jobs (issue 13): over the ranks of an MPI run, the most
  * expensive (most triangles present) first; `records` holds plans already done (a checkpoint,
