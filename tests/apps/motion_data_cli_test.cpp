@@ -34,9 +34,10 @@ TEST_F(MotionDataCli, MotionSectionIsReadableAndTheSameOnOneAndTwoThreads) {
   EXPECT_THAT(one.err, HasSubstr("plans, "));
   EXPECT_THAT(one.err, HasSubstr("s left"));
   EXPECT_THAT(one.out, HasSubstr("14 parts, "));
-  const Result two = run(data("two.json", 2));
+  // Both with --policies: the section's set_details name the policy files (relative to the folder).
+  const Result two = run(data("two.json", 2) + " --policies policies2");
   ASSERT_EQ(two.exit_code, 0) << two.err;
-  EXPECT_EQ(slurp(work("one.json")), slurp(work("two.json")));
+  EXPECT_TRUE(slurp(work("one.json")) == slurp(work("two.json")));  // not EXPECT_EQ: its diff of two MB-sized texts needs GBs
 
   // One asmplan.policy per planned (part, subassembly): 1 or 2 per part with a context of <= 1.
   std::size_t policies = 0;
