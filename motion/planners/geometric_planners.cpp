@@ -66,12 +66,14 @@ class GeometricPlanner final : public Planner {
     const auto begin = Clock::now();
     long it = 0;
     if (!valid_pose(problem_.start) || !valid_pose(problem_.goal)) it = -1;  // nothing to plan
-    for (; it >= 0 && !termination.done(it); ++it) {
+    if (it == 0 && iterations_ == 0) try_straight();
+    const auto done = [&] { return !variant_.optimal && best_.first >= 0; };  // the first path ends a non-optimal planner
+    for (; it >= 0 && !done() && !termination.done(it); ++it) {
       if (variant_.bidirectional)
         iterate_bidirectional(static_cast<int>(it % 2));
       else
         iterate_single();
-      if (!variant_.optimal && best_.first >= 0) break;
+      if (done()) break;
     }
     iterations_ += std::max(it, 0L);
     return policy(std::chrono::duration<double>(Clock::now() - begin).count());
@@ -194,6 +196,19 @@ class GeometricPlanner final : public Planner {
       best_cost_ = cost;
       best_ = {a, b};
     }
+  }
+
+  /// The straight motion from start to goal, once before any sample. Why: the goal bias aims at
+  /// the other root from the nearest node, which is the start itself only while the tree is
+  /// empty; a goal at the end of a tight straight fit (a bolt through two parts, the assembly
+  /// task's pre-insertion pose on its axis, motion/tasks.hpp) is reachable only along that line,
+  /// so without this a seed whose first samples miss it never finds the line again.
+  void try_straight() {
+    const int id = extend(0, problem_.goal);
+    if (id < 0) return;
+    const Node& n = trees_[0].nodes[static_cast<std::size_t>(id)];
+    if (variant_.bidirectional) record_pair(0, id, 0, n.cost);
+    else record(id, -1, n.cost);
   }
 
   void iterate_single() {
