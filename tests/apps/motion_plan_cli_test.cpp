@@ -61,7 +61,7 @@ TEST_F(MotionPlanCli, RrtConnectWritesTheMotorsPolicy) {
   EXPECT_EQ(p["particles"], 20);
   EXPECT_EQ(p["seed"], 3);
   EXPECT_EQ(p["solved"], true);
-  EXPECT_GT(p["iterations"].get<long>(), 0);
+  EXPECT_EQ(p["iterations"], 0);  // the straight insertion down the bore's axis is free: tried before any sample
   // Noise-free: one particle, no spread, the whole mass reaches the goal, US 1 (docs/formats.md).
   EXPECT_EQ(p["score"]["us"], 1.0);
   EXPECT_EQ(p["score"]["final_spread"], 0.0);
@@ -102,6 +102,23 @@ TEST_F(MotionPlanCli, RrtConnectWritesTheMotorsPolicy) {
   for (const json& pair : contact) {
     EXPECT_EQ(pair["moving"]["body"], 0);
     EXPECT_EQ(pair["fixed"]["body"], 0);  // P1, the only part present
+  }
+}
+
+// The bolt P13 through P14's foot into P1's step floor: zero radial clearance in both bores, so
+// its goal is reachable only straight down the axis. With this seed (Algorithm 2's for P13 into
+// {P1, P14}) the goal bias left the start root after the first samples and RRT-Connect ran
+// 29,447 iterations in 5 s without a path; the straight motion tried first solves it at once.
+TEST_F(MotionPlanCli, ABoltThroughTwoTightBoresGoesStraightDownItsAxis) {
+  const Result r = run("plan " + chainsaw() +
+                       " --part P13 --with P1,P14 --planner rrtconnect --seed 13260408897835207087 --time-limit 5 -o p13.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json p = json::parse(slurp(work("p13.json")));
+  EXPECT_EQ(p["solved"], true);
+  EXPECT_EQ(p["iterations"], 0);
+  for (const json& mean : p["mean_path"]) {
+    EXPECT_NEAR(mean["translation"][0].get<double>(), 0.0, 1e-6);  // on the bolt's axis all the way
+    EXPECT_NEAR(mean["translation"][1].get<double>(), 0.0, 1e-6);
   }
 }
 
