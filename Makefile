@@ -43,16 +43,16 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on the bundled sample: inspect the generated chainsaw, write its relations, matrices
-# and part graph, optimise its order and write the report page. Not asm-plan yet: its motion stage
-# takes about 14 min on 2 cores on the chainsaw and its motion section still forbids every order
-# (a P13/P14 cycle, docs/performance.md), so the main job stays on the relations and sequence.
+# The main job on the bundled sample: inspect the generated chainsaw, write its relation matrices
+# and part graph, then plan it from CAD in one run (asm-plan: relations, the motion section by
+# Algorithm 2, the order optimised with f_d, f_e, f_u under eq. 1-3, the report page). The motion
+# section is planned with RRT-Connect (feasibility, US 1): with the default ConCERRT an expansion on
+# the chainsaw's meshes costs about a second and the run takes about 14 min (docs/performance.md).
 run: build
 	@mkdir -p $(OUT)
 	$(BUILD)/apps/asm-relations $(SAMPLE) --inspect
-	$(BUILD)/apps/asm-relations $(SAMPLE) -o $(OUT)/relations.json --csv $(OUT)/matrices --dot $(OUT)/parts.dot
-	$(BUILD)/apps/asm-sequence $(OUT)/relations.json -o $(OUT)/plan.json --pareto $(OUT)/pareto.csv
-	$(BUILD)/apps/asm-report $(OUT) --input $(SAMPLE)
+	$(BUILD)/apps/asm-relations $(SAMPLE) --csv $(OUT)/matrices --dot $(OUT)/parts.dot
+	$(BUILD)/apps/asm-plan $(SAMPLE) -o $(OUT) --planner rrtconnect --threads $(JOBS)
 	@echo "wrote $(OUT)/relations.json, $(OUT)/matrices/, $(OUT)/parts.dot, $(OUT)/plan.json, $(OUT)/pareto.csv, $(OUT)/report.html" >&2
 
 test: build
