@@ -3,6 +3,9 @@
 // from 2 and 3 oversubscribed ranks, with 1 or 2 threads each, equal the one-process run's byte
 // for byte; a checkpoint written by one process is resumed by 3 ranks to the same output.
 #include "tests/apps/cli_harness.hpp"
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -13,6 +16,16 @@ using asmplan::cli_testing::slurp;
 
 std::string tool(const std::string& name) { return quoted(fs::path(ASMPLAN_BINARY_DIR) / "apps" / name); }
 std::string chainsaw() { return quoted(fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw" / "assembly.json"); }
+
+/// The lines of `err` that a tool wrote (they start with "asm-"): the MPI runtime adds its own,
+/// e.g. hwloc's warning on a machine without /sys (a chroot) and mpirun's notice of an exit code.
+std::vector<std::string> tool_lines(const std::string& err) {
+  std::vector<std::string> out;
+  std::istringstream in(err);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("asm-", 0) == 0) out.push_back(line);
+  return out;
+}
 
 /// Runs `mpirun -np N TOOL ...` (as root too: CI runs as root).
 class MpiRuns : public asmplan::cli_testing::CliHarness {
@@ -47,7 +60,7 @@ TEST_F(MpiRuns, SequenceOutputsEqualTheOneProcessRun) {
   ASSERT_EQ(three.exit_code, 0) << three.err;
   expect_same({"plan.json", "pareto.csv"}, {"plan3.json", "pareto3.csv"});
   // Only the root reports: one progress line per 2 trials (5 % rounded up), not one per rank.
-  EXPECT_EQ(std::count(three.err.begin(), three.err.end(), '\n'), 15) << three.err;
+  EXPECT_EQ(tool_lines(three.err).size(), 15U) << three.err;
 }
 
 TEST_F(MpiRuns, SequenceCheckpointOfOneProcessResumesUnderThreeRanks) {
@@ -92,9 +105,10 @@ TEST_F(MpiRuns, PlanOutputsEqualTheOneProcessRun) {
 TEST_F(MpiRuns, BadInputExitsTwoOnEveryRank) {
   const Result r = ranks(2, tool("asm-sequence") + " missing.json --trials 4");
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_THAT(r.err, ::testing::StartsWith("asm-sequence: error: "));
-  // One line from rank 0 (mpirun adds its own notice of the exit code after it).
-  EXPECT_EQ(r.err.find("asm-sequence: error: ", 1), std::string::npos) << r.err;
+  // One line, from rank 0.
+  const std::vector<std::string> lines = tool_lines(r.err);
+  ASSERT_EQ(lines.size(), 1U) << r.err;
+  EXPECT_THAT(lines[0], ::testing::StartsWith("asm-sequence: error: "));
 }
 
 }  // namespace
