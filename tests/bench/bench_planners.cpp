@@ -256,43 +256,56 @@ void run_seeds(benchmark::State& state, const Task& task, const std::string& pla
   }
 }
 
+/// `planner` on `task` for seeds 1..seeds: success share, median wall time of the solved runs (the
+/// particles run on TBB workers, which the calling thread's CPU time misses), mean US, contact
+/// share and beliefs over the solved ones; `iterations` sums every run's.
+Outcome outcome_over_seeds(const Task& task, const std::string& planner, int seeds, const Termination& termination,
+                           long& iterations) {
+  std::vector<double> times;
+  Outcome o;
+  int solved = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    PlanningProblem p = task.problem;
+    p.seed = static_cast<std::uint64_t>(seed);
+    auto x = make_planner(planner);
+    x->setup(p);
+    const Policy policy = x->solve(termination);
+    iterations += policy.iterations;
+    if (!policy.solved) continue;
+    const PolicyScore s = score(policy, p.gamma, p.rho);
+    ++solved;
+    times.push_back(policy.planning_time);
+    o.mean_us += s.us;
+    o.contact_share += s.contact_share;
+    o.beliefs += s.beliefs;
+  }
+  std::sort(times.begin(), times.end());
+  o.success = static_cast<double>(solved) / seeds;
+  o.median = times.empty() ? 0.0 : times[times.size() / 2];
+  if (solved > 0) {
+    o.mean_us /= solved;
+    o.contact_share /= solved;
+    o.beliefs /= solved;
+  }
+  return o;
+}
+
+void report_outcome(benchmark::State& state, const Outcome& o) {
+  state.counters["success"] = o.success;
+  state.counters["median_s"] = o.median;
+  state.counters["mean_US"] = o.mean_us;
+  state.counters["contact_share"] = o.contact_share;
+  state.counters["beliefs"] = o.beliefs;
+}
+
 /// SPEC 5.6 / report Fig. 7 on the corner task: CERRT, ConCERRT (gamma 0.95) and RRT-Connect,
 /// kSeeds seeds of at most 4000 iterations each: success, median wall time, mean US, contact share.
 void belief_seeds(benchmark::State& state, const Task& task, const std::string& planner) {
   for (auto _ : state) {
-    std::vector<double> times;
-    Outcome o;
-    int solved = 0;
-    for (int seed = 1; seed <= kSeeds; ++seed) {
-      PlanningProblem p = task.problem;
-      p.seed = static_cast<std::uint64_t>(seed);
-      auto x = make_planner(planner);
-      x->setup(p);
-      // Wall time: the particles run on TBB workers, which the calling thread's CPU time misses.
-      const Policy policy = x->solve(Termination::iterations(4000));
-      const double t = policy.planning_time;
-      if (!policy.solved) continue;
-      const PolicyScore s = score(policy, p.gamma, p.rho);
-      ++solved;
-      times.push_back(t);
-      o.mean_us += s.us;
-      o.contact_share += s.contact_share;
-      o.beliefs += s.beliefs;
-    }
-    std::sort(times.begin(), times.end());
-    o.success = static_cast<double>(solved) / kSeeds;
-    o.median = times.empty() ? 0.0 : times[times.size() / 2];
-    if (solved > 0) {
-      o.mean_us /= solved;
-      o.contact_share /= solved;
-      o.beliefs /= solved;
-    }
+    long iterations = 0;
+    const Outcome o = outcome_over_seeds(task, planner, kSeeds, Termination::iterations(4000), iterations);
     outcomes[task.name + "/" + planner] = o;
-    state.counters["success"] = o.success;
-    state.counters["median_s"] = o.median;
-    state.counters["mean_US"] = o.mean_us;
-    state.counters["contact_share"] = o.contact_share;
-    state.counters["beliefs"] = o.beliefs;
+    report_outcome(state, o);
   }
 }
 
@@ -304,38 +317,8 @@ void belief_seeds(benchmark::State& state, const Task& task, const std::string& 
 constexpr int kPegSeeds = 20;
 void peg_seeds(benchmark::State& state, const Task& task, const std::string& planner) {
   for (auto _ : state) {
-    std::vector<double> times;
-    Outcome o;
-    int solved = 0;
     long iterations = 0;
-    for (int seed = 1; seed <= kPegSeeds; ++seed) {
-      PlanningProblem p = task.problem;
-      p.seed = static_cast<std::uint64_t>(seed);
-      auto x = make_planner(planner);
-      x->setup(p);
-      const Policy policy = x->solve(Termination::seconds(kTimeLimit));
-      iterations += policy.iterations;
-      if (!policy.solved) continue;
-      const PolicyScore s = score(policy, p.gamma, p.rho);
-      ++solved;
-      times.push_back(policy.planning_time);
-      o.mean_us += s.us;
-      o.contact_share += s.contact_share;
-      o.beliefs += s.beliefs;
-    }
-    std::sort(times.begin(), times.end());
-    o.success = static_cast<double>(solved) / kPegSeeds;
-    o.median = times.empty() ? 0.0 : times[times.size() / 2];
-    if (solved > 0) {
-      o.mean_us /= solved;
-      o.contact_share /= solved;
-      o.beliefs /= solved;
-    }
-    state.counters["success"] = o.success;
-    state.counters["median_s"] = o.median;
-    state.counters["mean_US"] = o.mean_us;
-    state.counters["contact_share"] = o.contact_share;
-    state.counters["beliefs"] = o.beliefs;
+    report_outcome(state, outcome_over_seeds(task, planner, kPegSeeds, Termination::seconds(kTimeLimit), iterations));
     state.counters["iterations_per_run"] = static_cast<double>(iterations) / kPegSeeds;
   }
 }
