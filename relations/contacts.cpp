@@ -34,6 +34,8 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 
 struct PartData {
   MeshSurface surface;
+  /// Built only for parts some pair queries (touch points, interference depth, coincidence), after
+  /// the patch search: its mesh copy, pseudonormals and ray scene cost a 1M-triangle part seconds.
   std::unique_ptr<SolidQueries> solid;
   Vec3 centroid = Vec3::Zero();
 };
@@ -338,6 +340,9 @@ struct PlaneCluster {
   std::vector<std::size_t> members;  ///< indices into the sorted triangle contacts
 };
 
+/// The contact of one pair in two steps: patches(), which needs the parts' surfaces only, and
+/// contact(), which falls back to line and point contacts (the parts' SolidQueries, built in
+/// between for the pairs that need them) when there are no patches.
 class PairAnalysis {
  public:
   PairAnalysis(const geometry::Assembly& assembly, const std::vector<PartData>& data, int i, int k, double eps,
@@ -346,8 +351,8 @@ class PairAnalysis {
         mb_(assembly.parts[static_cast<std::size_t>(k)].mesh),
         sa_(data[static_cast<std::size_t>(i)].surface),
         sb_(data[static_cast<std::size_t>(k)].surface),
-        qa_(*data[static_cast<std::size_t>(i)].solid),
-        qb_(*data[static_cast<std::size_t>(k)].solid),
+        da_(data[static_cast<std::size_t>(i)]),
+        db_(data[static_cast<std::size_t>(k)]),
         moving_centroid_(data[static_cast<std::size_t>(k)].centroid),
         eps_(eps),
         angle_deg_(parallel_angle_deg),
@@ -359,14 +364,21 @@ class PairAnalysis {
     contact_.tolerance = eps;
   }
 
-  std::optional<PairContact> run() {
+  /// Cylinder and planar patches; false when there are none (contact() then needs both parts'
+  /// SolidQueries).
+  bool patches() {
     explained_a_.assign(sa_.cylinders.size(), 0);
     explained_b_.assign(sb_.cylinders.size(), 0);
-    std::vector<PatchCandidate> candidates = cylinder_patches();
+    candidates_ = cylinder_patches();
     std::vector<PatchCandidate> planes = planar_patches();
     std::stable_sort(planes.begin(), planes.end(),
                      [](const PatchCandidate& x, const PatchCandidate& y) { return x.order < y.order; });
-    candidates.insert(candidates.end(), std::make_move_iterator(planes.begin()), std::make_move_iterator(planes.end()));
+    candidates_.insert(candidates_.end(), std::make_move_iterator(planes.begin()), std::make_move_iterator(planes.end()));
+    return !candidates_.empty();
+  }
+
+  std::optional<PairContact> contact() {
+    std::vector<PatchCandidate> candidates = std::move(candidates_);
     if (candidates.empty()) candidates = line_and_point_candidates();
     if (candidates.empty()) return std::nullopt;
     contact_.region = regions(candidates);
@@ -533,7 +545,7 @@ class PairAnalysis {
   /// edges just within eps of the other part) would add slivers of no area in every direction.
   std::vector<PatchCandidate> line_and_point_candidates() const {
     const Eigen::AlignedBox3d region = grown(bbox_a_, eps_).intersection(grown(bbox_b_, eps_));
-    const std::vector<TouchPoint> points = touch_points(ma_, qa_, mb_, qb_, region, eps_, angle_deg_);
+    const std::vector<TouchPoint> points = touch_points(ma_, *da_.solid, mb_, *db_.solid, region, eps_, angle_deg_);
     std::vector<PatchCandidate> out;
     for (Patch& patch : line_and_point_patches(points, eps_, angle_deg_)) {
       PlanarShape shape;
@@ -580,22 +592,28 @@ class PairAnalysis {
 
   const Mesh &ma_, &mb_;
   const MeshSurface &sa_, &sb_;
-  const SolidQueries &qa_, &qb_;
+  const PartData &da_, &db_;
   Vec3 moving_centroid_;
   double eps_, angle_deg_, cos_tol_;
   Eigen::AlignedBox3d bbox_a_, bbox_b_;
   std::vector<char> explained_a_, explained_b_;  ///< per cylinder: it makes a cylinder patch here
+  std::vector<PatchCandidate> candidates_;       ///< from patches()
   PairContact contact_;
 };
 
 // ---- interference ---------------------------------------------------------------------------
 
+/// Where a point of b may lie deeper than eps inside a, or nothing: a's bounding box shrunk by eps,
+/// within b's.
+Eigen::AlignedBox3d deeper_than_eps(const geometry::Part& a, const geometry::Part& b, double eps) {
+  return grown(a.bbox, -eps).intersection(b.bbox);
+}
+
 /// Largest depth of either part inside the other (0 when nothing is deeper than eps).
 double interference_depth(const geometry::Part& a, const PartData& da, const geometry::Part& b, const PartData& db,
                           double eps) {
-  // A point deeper than eps inside a part lies in its bounding box shrunk by eps.
-  const Eigen::AlignedBox3d in_a = grown(a.bbox, -eps).intersection(b.bbox);
-  const Eigen::AlignedBox3d in_b = grown(b.bbox, -eps).intersection(a.bbox);
+  const Eigen::AlignedBox3d in_a = deeper_than_eps(a, b, eps);
+  const Eigen::AlignedBox3d in_b = deeper_than_eps(b, a, eps);
   double depth = 0.0;
   if (!in_a.isEmpty()) depth = da.solid->deepest(b.mesh, in_a, eps);
   if (!in_b.isEmpty()) depth = std::max(depth, db.solid->deepest(a.mesh, in_b, eps));
@@ -607,12 +625,17 @@ double interference_depth(const geometry::Part& a, const PartData& da, const geo
 /// the same way (SolidQueries::coincident_share) from which the pair counts as coincident.
 constexpr double kCoincidentShare = 0.5;
 
-/// The larger coincident share of the two parts, or 0 when their boxes overlap by less than half the
-/// smaller box (no duplicate can, and the test is not free).
+/// Whether the boxes overlap by at least half the smaller box (else no duplicate can, and the test
+/// is not free).
+bool may_coincide(const geometry::Part& a, const geometry::Part& b) {
+  const Eigen::AlignedBox3d common = a.bbox.intersection(b.bbox);
+  return !common.isEmpty() && common.volume() >= kCoincidentShare * std::min(a.bbox.volume(), b.bbox.volume());
+}
+
+/// The larger coincident share of the two parts, or 0 when they cannot coincide (may_coincide).
 double coincident_share(const geometry::Part& a, const PartData& da, const geometry::Part& b, const PartData& db,
                         double eps, double cos_tol) {
-  const Eigen::AlignedBox3d common = a.bbox.intersection(b.bbox);
-  if (common.isEmpty() || common.volume() < kCoincidentShare * std::min(a.bbox.volume(), b.bbox.volume())) return 0.0;
+  if (!may_coincide(a, b)) return 0.0;
   return std::max(da.solid->coincident_share(b.mesh, eps, cos_tol), db.solid->coincident_share(a.mesh, eps, cos_tol));
 }
 
@@ -667,14 +690,34 @@ ContactResult find_contacts(const geometry::Assembly& assembly, const ContactOpt
   tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t p) {
     if (near[p].empty()) return;
     data[p].surface = analyse_surface_near(parts[p].mesh, near[p], options.parallel_angle_deg);
-    data[p].solid = std::make_unique<SolidQueries>(parts[p].mesh);
     data[p].centroid = part_centroid(parts[p]);
+  });
+
+  std::vector<std::unique_ptr<PairAnalysis>> analyses(pairs.size());
+  std::vector<char> has_patches(pairs.size(), 0);
+  tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t q) {
+    const auto [i, k] = pairs[q];
+    analyses[q] = std::make_unique<PairAnalysis>(assembly, data, i, k, eps, options.parallel_angle_deg);
+    has_patches[q] = analyses[q]->patches() ? 1 : 0;
+  });
+  // The parts whose SolidQueries some pair queries below: touch points (a pair without patches),
+  // depth probes (interference_depth's boxes), the coincidence test (may_coincide).
+  std::vector<char> queried(parts.size(), 0);
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    const auto i = static_cast<std::size_t>(pairs[q].first), k = static_cast<std::size_t>(pairs[q].second);
+    const bool both = !has_patches[q] || may_coincide(parts[i], parts[k]);
+    if (both || !deeper_than_eps(parts[i], parts[k], eps).isEmpty()) queried[i] = 1;
+    if (both || !deeper_than_eps(parts[k], parts[i], eps).isEmpty()) queried[k] = 1;
+  }
+  tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t p) {
+    if (queried[p]) data[p].solid = std::make_unique<SolidQueries>(parts[p].mesh);
   });
 
   std::vector<PairOutcome> outcomes(pairs.size());
   tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t q) {
     const auto [i, k] = pairs[q];
-    outcomes[q].contact = PairAnalysis(assembly, data, i, k, eps, options.parallel_angle_deg).run();
+    outcomes[q].contact = analyses[q]->contact();
+    analyses[q].reset();
     const auto &a = parts[static_cast<std::size_t>(i)], &b = parts[static_cast<std::size_t>(k)];
     const PartData &da = data[static_cast<std::size_t>(i)], &db = data[static_cast<std::size_t>(k)];
     const double depth = interference_depth(a, da, b, db, eps);
