@@ -69,10 +69,13 @@ MeshSurface analyse_surface(const geometry::Mesh& mesh, double parallel_angle_de
  * where a cylinder contact's surfaces lie). Issue 12: a 1M-triangle sphere touching another part
  * costs its few facets near the contact, not a failed growth along every meridian.
  *
- * A cylinder found there whose growth met a fitting facet outside is grown again from the same
- * seed over the whole part, so it has the members, axis, radius and extent analyse_surface gives
- * it; cylinders with no facet near are left out. Normals, areas, facets, welded ids and the
- * helical threads are those of the whole part.
+ * A candidate whose growth meets a fitting facet outside (and that makes a cylinder there, or has
+ * too few facets there to judge) is judged again over the whole part and seeded at its first
+ * curved joint in discovery order, where analyse_surface seeds it, so it has the members, axis,
+ * radius and extent analyse_surface gives it; cylinders with no facet near are left out (also
+ * from the join of coaxial arcs: a split bore's arc far from every other part adds no extent).
+ * A candidate failing a shape test near is not judged again. Normals, areas, facets, welded ids
+ * and the helical threads are those of the whole part.
  */
 MeshSurface analyse_surface_near(const geometry::Mesh& mesh, const std::vector<Eigen::AlignedBox3d>& near,
                                  double parallel_angle_deg = 5.0);
