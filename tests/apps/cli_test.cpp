@@ -8,27 +8,21 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "geometry/errors.hpp"
+#include "tests/apps/cli_harness.hpp"
 
 namespace asmplan::cli {
 namespace {
 
 using ::testing::HasSubstr;
+using cli_testing::slurp;
 
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("asmplan_cli_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
-}
-
-std::string slurp(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 std::size_t entries(const std::filesystem::path& dir) {
