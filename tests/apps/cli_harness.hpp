@@ -44,6 +44,19 @@ inline std::string slurp(const std::filesystem::path& file) {
   return s.str();
 }
 
+/// Whether two files' texts are equal; otherwise where they first differ (line, byte offset, and
+/// 60 bytes of each from there). gtest's EXPECT_EQ on strings prints an edit-distance diff that is
+/// quadratic in memory: two differing outputs of a few MB took 24 GB and the test was killed.
+inline ::testing::AssertionResult same_text(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const std::string x = slurp(a), y = slurp(b);
+  if (x == y) return ::testing::AssertionSuccess();
+  const std::size_t at = static_cast<std::size_t>(std::mismatch(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(std::min(x.size(), y.size())), y.begin()).first - x.begin());
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  const auto from = [at](const std::string& s) { return at < s.size() ? s.substr(at, 60) : std::string("(end)"); };
+  return ::testing::AssertionFailure() << a << " and " << b << " differ at line " << line << ", byte " << at
+                                       << ":\n  " << from(x) << "\n  " << from(y);
+}
+
 /// The path in single quotes for the shell; appended piecewise (GCC 12 reports a false -Wrestrict
 /// on "'" + string).
 inline std::string quoted(const std::filesystem::path& path) {

@@ -145,5 +145,20 @@ TEST(OutputSet, WriteAtomicallyReplacesTheFileWhole) {
   std::filesystem::remove_all(dir);
 }
 
+/// The harness's file comparison says where two outputs first differ instead of diffing them.
+TEST(CliHarness, SameTextNamesTheFirstDifference) {
+  const auto dir = fresh_dir("same_text");
+  std::ofstream(dir / "a") << "{\"x\": 1,\n \"y\": [2, 3]}";
+  std::ofstream(dir / "b") << "{\"x\": 1,\n \"y\": [2, 4]}";
+  std::ofstream(dir / "c") << "{\"x\": 1,\n";
+  EXPECT_TRUE(cli_testing::same_text(dir / "a", dir / "a"));
+  const ::testing::AssertionResult differ = cli_testing::same_text(dir / "a", dir / "b");
+  EXPECT_FALSE(differ);
+  EXPECT_THAT(differ.message(), HasSubstr("line 2, byte 19:\n  3]}\n  4]}"));
+  const ::testing::AssertionResult shorter = cli_testing::same_text(dir / "a", dir / "c");
+  EXPECT_FALSE(shorter);
+  EXPECT_THAT(shorter.message(), HasSubstr("line 2, byte 9:\n   \"y\": [2, 3]}\n  (end)"));
+}
+
 }  // namespace
 }  // namespace asmplan::cli

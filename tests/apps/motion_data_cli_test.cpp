@@ -37,7 +37,7 @@ TEST_F(MotionDataCli, MotionSectionIsReadableAndTheSameOnOneAndTwoThreads) {
   // Both with --policies: the section's set_details name the policy files (relative to the folder).
   const Result two = run(data("two.json", 2) + " --policies policies2");
   ASSERT_EQ(two.exit_code, 0) << two.err;
-  EXPECT_TRUE(slurp(work("one.json")) == slurp(work("two.json")));  // not EXPECT_EQ: its diff of two MB-sized texts needs GBs
+  EXPECT_TRUE(same_text(work("one.json"), work("two.json")));
 
   // One asmplan.policy per planned (part, subassembly): 1 or 2 per part with a context of <= 1.
   std::size_t policies = 0;

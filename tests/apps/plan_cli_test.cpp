@@ -50,7 +50,7 @@ TEST_F(PlanCli, SameSeedSameBytesOnOneAndTwoThreads) {
   plan(input, "one", 1);
   plan(input, "two", 2);
   for (const char* name : {"relations.json", "plan.json", "pareto.csv"})
-    EXPECT_EQ(slurp(work(std::string("one/") + name)), slurp(work(std::string("two/") + name))) << name;
+    EXPECT_TRUE(same_text(work(std::string("one/") + name), work(std::string("two/") + name)));
 }
 
 TEST_F(PlanCli, BadInputExitsTwoAndWritesNothing) {

@@ -101,8 +101,8 @@ TEST_F(SequenceCli, OutputDoesNotDependOnThreads) {
     const std::string common = chainsaw_like() + " --trials 16 --generations 40 --seed 7 --algorithm " + algorithm;
     ASSERT_EQ(run(common + " --threads 1 -o one.json --pareto one.csv").exit_code, 0);
     ASSERT_EQ(run(common + " --threads 2 -o two.json --pareto two.csv").exit_code, 0);
-    EXPECT_EQ(slurp(work("one.json")), slurp(work("two.json"))) << algorithm;
-    EXPECT_EQ(slurp(work("one.csv")), slurp(work("two.csv"))) << algorithm;
+    EXPECT_TRUE(same_text(work("one.json"), work("two.json"))) << algorithm;
+    EXPECT_TRUE(same_text(work("one.csv"), work("two.csv"))) << algorithm;
   }
   // A different seed gives another run (the statistics differ).
   ASSERT_EQ(run(chainsaw_like() + " --trials 16 --generations 40 --seed 8 -o other.json").exit_code, 0);
