@@ -10,6 +10,7 @@
 #include "motion/algorithm2.hpp"
 #include "relations/analyze.hpp"
 #include "sequencing/plan.hpp"
+#include "algorithm2_fixtures.hpp"
 #include "world_fixtures.hpp"
 
 namespace asmplan::motion {
@@ -29,25 +30,10 @@ geometry::Assembly framed_block() {
   return a;
 }
 
-/// Eq. 2 (strict): some motion set of `part` is feasible with every part of `earlier`.
-bool placeable(const relations::MotionData& m, int part, const std::vector<int>& earlier) {
-  for (const relations::PartMask& set : m.set_masks[static_cast<std::size_t>(part)]) {
-    bool all = true;
-    for (int i : earlier) all = all && ((set[0] >> i) & 1U);
-    if (all) return true;
-  }
-  return false;
-}
-
 TEST(Algorithm2Grasps, ABlockWhoseGraspsTheFrameBlocksMustComeBeforeTheFrame) {
   const geometry::Assembly assembly = framed_block();
   relations::RelationSet rs = relations::analyze(assembly, {});
-  Algorithm2Options options;
-  options.planner = "rrtconnect";
-  options.iterations = 400;
-  options.time_limit = 60.0;
-  options.placements = 1;
-  const Algorithm2Result r = run_algorithm2(assembly, rs, default_cell(assembly), options);
+  const Algorithm2Result r = run_algorithm2(assembly, rs, default_cell(assembly), testing::quick_options(1));
   rs.motion = r.motion;
 
   // The paths are not what forbids anything: P's assembly into {B, N} is planned and solved.
@@ -56,9 +42,9 @@ TEST(Algorithm2Grasps, ABlockWhoseGraspsTheFrameBlocksMustComeBeforeTheFrame) {
     if (p.part == kP && p.with == std::vector<int>{kB, kN}) planned_with_frame = p.solved;
   EXPECT_TRUE(planned_with_frame);
 
-  EXPECT_TRUE(placeable(r.motion, kP, {kB}));
-  EXPECT_FALSE(placeable(r.motion, kP, {kB, kN}));  // every grasp of P hits N
-  EXPECT_TRUE(placeable(r.motion, kN, {kB, kP}));   // N's outer faces are free with P inside
+  EXPECT_TRUE(testing::placeable(r.motion, kP, {kB}));
+  EXPECT_FALSE(testing::placeable(r.motion, kP, {kB, kN}));  // every grasp of P hits N
+  EXPECT_TRUE(testing::placeable(r.motion, kN, {kB, kP}));   // N's outer faces are free with P inside
   EXPECT_EQ(r.motion.feasible(kN, kP), 0);          // pairwise too: N alone blocks P
   EXPECT_EQ(r.motion.feasible(kP, kN), 1);
 

@@ -9,6 +9,7 @@
 #include "relations/part_graph.hpp"
 #include "sequencing/problem.hpp"
 #include "sequencing/trials.hpp"
+#include "algorithm2_fixtures.hpp"
 #include "world_fixtures.hpp"
 
 namespace asmplan::motion {
@@ -29,12 +30,7 @@ constexpr int kB = 0;
 TEST(Algorithm2Oracle, TrialsFindTheEnumeratedBestOrderWithThreeObjectives) {
   const geometry::Assembly assembly = capped_product();
   relations::RelationSet rs = relations::analyze(assembly, {});
-  Algorithm2Options options;
-  options.planner = "rrtconnect";
-  options.iterations = 400;
-  options.time_limit = 60.0;
-  options.placements = 2;
-  rs.motion = run_algorithm2(assembly, rs, default_cell(assembly), options).motion;
+  rs.motion = run_algorithm2(assembly, rs, default_cell(assembly), testing::quick_options(2)).motion;
 
   const sequencing::AssemblyProblem problem(
       rs, {sequencing::Feasibility::strict,

@@ -11,6 +11,7 @@
 #include "motion/algorithm2.hpp"
 #include "relations/relations_io.hpp"
 #include "sequencing/plan.hpp"
+#include "algorithm2_fixtures.hpp"
 #include "world_fixtures.hpp"
 
 namespace asmplan::motion {
@@ -38,25 +39,6 @@ struct CappedBlock {
 
 constexpr int B = 0, P = 1, C = 2;
 
-Algorithm2Options quick_options() {
-  Algorithm2Options o;
-  o.planner = "rrtconnect";
-  o.iterations = 400;
-  o.time_limit = 60.0;
-  o.placements = 2;
-  return o;
-}
-
-/// Eq. 2 (strict): some motion set of `part` is feasible with every part of `earlier`.
-bool placeable(const relations::MotionData& m, int part, const std::vector<int>& earlier) {
-  for (const relations::PartMask& set : m.set_masks[static_cast<std::size_t>(part)]) {
-    bool all = true;
-    for (int i : earlier) all = all && ((set[0] >> i) & 1U);
-    if (all) return true;
-  }
-  return false;
-}
-
 const PlannedSubassembly& plan_of(const Algorithm2Result& r, int part, const std::vector<int>& with) {
   for (const PlannedSubassembly& p : r.plans)
     if (p.part == part && p.with == with) return p;
@@ -66,7 +48,7 @@ const PlannedSubassembly& plan_of(const Algorithm2Result& r, int part, const std
 TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
   const CappedBlock product;
   const Cell cell = default_cell(product.assembly);
-  const Algorithm2Result r = run_algorithm2(product.assembly, product.relations, cell, quick_options());
+  const Algorithm2Result r = run_algorithm2(product.assembly, product.relations, cell, testing::quick_options(2));
   // Contexts (no removal data: every part leaves along +z). P's corridor (its box swept 40 + 5 mm
   // up, z -18..67, grown by 5 mm) meets C; its neighbour B touches it. C's corridor (z 27..62 with
   // the margin) stays 5 mm above P's top. B's corridor (z -20..25, grown to 30) stays below C.
@@ -79,9 +61,9 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
   EXPECT_FALSE(plan_of(r, P, {B, C}).solved);   // the start pose (P 23.5 mm up) is inside the cap
   EXPECT_TRUE(plan_of(r, C, {}).solved);
 
-  EXPECT_TRUE(placeable(r.motion, P, {B}));
-  EXPECT_FALSE(placeable(r.motion, P, {B, C}));  // X^mf (strict eq. 2) forbids B, C, P
-  EXPECT_TRUE(placeable(r.motion, C, {B, P}));
+  EXPECT_TRUE(testing::placeable(r.motion, P, {B}));
+  EXPECT_FALSE(testing::placeable(r.motion, P, {B, C}));  // X^mf (strict eq. 2) forbids B, C, P
+  EXPECT_TRUE(testing::placeable(r.motion, C, {B, P}));
   // Pairwise each earlier part alone is fine (P into {C} alone was solved).
   EXPECT_EQ(r.motion.feasible(C, P), 1);
   EXPECT_EQ(r.motion.feasible(B, P), 1);
@@ -96,7 +78,7 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
 
 TEST(Algorithm2, ThePlanSaysWhichMotionSetEachStepUsesAndWhatBlocksOne) {
   const CappedBlock product;
-  Algorithm2Options options = quick_options();
+  Algorithm2Options options = testing::quick_options(2);
   options.keep_policies = true;
   relations::RelationSet rs = product.relations;
   rs.motion = run_algorithm2(product.assembly, product.relations, default_cell(product.assembly), options).motion;
@@ -135,7 +117,7 @@ TEST(Algorithm2, ThePlanSaysWhichMotionSetEachStepUsesAndWhatBlocksOne) {
 TEST(Algorithm2, TheSameSeedGivesTheSameSectionOnOneAndTwoThreads) {
   const CappedBlock product;
   const Cell cell = default_cell(product.assembly);
-  Algorithm2Options o = quick_options();
+  Algorithm2Options o = testing::quick_options(2);
   o.planner = "concerrt";
   o.iterations = 150;
   o.particles = 8;
