@@ -9,20 +9,30 @@
 //    (fcl_scene.hpp: FCL 0.7's continuousCollide misses these contacts).
 //  - grasps/chainsaw: motion::product_grasps, every part, pick and 4 placements of the complete
 //    product, candidates, collision and IK, on 2 threads (wall time).
+//  - expansion/concerrt/*: ConCERRT's first kExpansions expansions (actions of 20 particles:
+//    rigid and translation sweeps, clearance, contact states) on the chainsaw's assembly tasks in
+//    the complete product's order (P2 into {P1}, P3 into {P1, P2}, P14 into {P1, P2, P3}), on 2
+//    threads; a digest of the policy's particles is printed, so a faster collision world can be
+//    shown to explore exactly the same beliefs (docs/performance.md: belief-planner actions).
 // Checks (exit status 1 when one fails): ours >= 1x FCL's per-pose time for collide, >= 5x for
 // sweep (CPU time of the benchmark thread), grasps < 2 s of CPU time per core on 2 threads.
 #include <benchmark/benchmark.h>
 
 #include <time.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <tbb/global_control.h>
 #include <vector>
 
+#include "motion/planners/planner.hpp"
 #include "motion/product_grasps.hpp"
+#include "motion/tasks.hpp"
 #include "tests/motion/fcl/fcl_scene.hpp"
 #include "tests/motion/fcl/held_part_scene.hpp"
 
@@ -148,6 +158,73 @@ void GraspsChainsaw(benchmark::State& state) {
   state.counters["cpu_s_per_core"] = (process_seconds() - cpu_start) / static_cast<double>(state.iterations()) / 2.0;
 }
 
+constexpr long kExpansions = 4;
+
+/// The part's index in the chainsaw (by name).
+int part_named(const asmplan::geometry::Assembly& a, const std::string& name) {
+  for (std::size_t i = 0; i < a.parts.size(); ++i)
+    if (a.parts[i].name == name) return static_cast<int>(i);
+  throw std::invalid_argument("bench_motion: the chainsaw has no part " + name);
+}
+
+/// FNV-1a over the policy's particle poses (rounded to 1e-9 mm) and contact states: equal for
+/// two runs that explored the same beliefs.
+std::uint64_t policy_digest(const Policy& policy) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](std::int64_t v) {
+    for (int byte = 0; byte < 8; ++byte) {
+      h ^= static_cast<std::uint64_t>(v >> (8 * byte)) & 0xffU;
+      h *= 1099511628211ULL;
+    }
+  };
+  for (const PolicyVertex& v : policy.vertices) {
+    for (const Particle& p : v.belief.particles) {
+      for (int k = 0; k < 12; ++k) mix(std::llround(1e9 * p.T_WB.matrix().data()[k]));
+      for (const auto& [m, f] : p.contact.pairs) {
+        for (const Feature* x : {&m, &f}) {
+          mix(x->body);
+          mix(static_cast<std::int64_t>(x->surface.kind));
+          mix(x->surface.index);
+        }
+      }
+    }
+  }
+  return h;
+}
+
+std::map<std::string, std::uint64_t>& expansion_digests() {
+  static std::map<std::string, std::uint64_t> digests;
+  return digests;
+}
+
+/// ConCERRT's first kExpansions expansions of `part` into `with` (assembly task, seed 1).
+void ExpansionConcerrt(benchmark::State& state, const std::string& part, const std::vector<std::string>& with) {
+  const asmplan::geometry::Assembly& a = fcl_check::chainsaw();
+  std::vector<bool> present(a.parts.size(), false);
+  for (const std::string& name : with) present[static_cast<std::size_t>(part_named(a, name))] = true;
+  TaskWorld world;
+  const PlanningProblem problem = assembly_task(a, part_named(a, part), present, {}, world);
+  const tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+  Policy policy;
+  const double cpu_start = process_seconds();
+  for (auto _ : state) {
+    auto planner = make_planner("concerrt");
+    planner->setup(problem);
+    policy = planner->solve(Termination::iterations(kExpansions));
+  }
+  state.counters["beliefs"] = static_cast<double>(policy.vertices.size());
+  state.counters["cpu_s_per_expansion"] =
+      (process_seconds() - cpu_start) / static_cast<double>(state.iterations() * kExpansions);
+  expansion_digests()["expansion/concerrt/" + part] = policy_digest(policy);
+}
+
+BENCHMARK_CAPTURE(ExpansionConcerrt, P2, std::string("P2"), std::vector<std::string>{"P1"})
+    ->Name("expansion/concerrt/P2")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(ExpansionConcerrt, P3, std::string("P3"), std::vector<std::string>{"P1", "P2"})
+    ->Name("expansion/concerrt/P3")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(ExpansionConcerrt, P14, std::string("P14"), std::vector<std::string>{"P1", "P2", "P3"})
+    ->Name("expansion/concerrt/P14")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
 BENCHMARK(CollideOurs)->Name("collide/ours")->Unit(benchmark::kMillisecond);
 BENCHMARK(CollideFcl)->Name("collide/fcl")->Unit(benchmark::kMillisecond);
 BENCHMARK(SweepOurs)->Name("sweep/ours")->Unit(benchmark::kMillisecond);
@@ -198,6 +275,8 @@ int main(int argc, char** argv) {
                 reporter.wall[grasps], kMaxGraspSeconds);
     if (g->second >= kMaxGraspSeconds) reporter.failures.push_back("grasps/chainsaw took " + std::to_string(g->second) + " s per core");
   }
+  for (const auto& [name, digest] : expansion_digests())
+    std::printf("%s: policy digest %016llx\n", name.c_str(), static_cast<unsigned long long>(digest));
   for (const auto& failure : reporter.failures) std::fprintf(stderr, "bench_motion: check failed: %s\n", failure.c_str());
   return reporter.failures.empty() ? 0 : 1;
 }
