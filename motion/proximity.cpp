@@ -117,7 +117,7 @@ void pair_candidates(const PlacedLink& link, int l, const StaticBody& body, int 
         if (fixed.normal(q).isZero() || !a_box.intersects(near.box)) continue;
         const auto& f = near.corners;
         if (beyond_plane(a, fixed.normal(q), f[0], eps) || beyond_plane(f, n_moving, a[0], eps)) continue;
-        const ClosestPair closest = closest_triangle_triangle(a[0], a[1], a[2], f[0], f[1], f[2]);
+        const ClosestPair closest = closest_triangle_triangle(a[0], a[1], a[2], f[0], f[1], f[2], eps);
         if (closest.distance > eps) continue;
         ContactCandidate candidate;
         candidate.pair.moving = {l, moving.surface(t)};

@@ -4,6 +4,7 @@
 /// between segments come from geometry/closest_point.hpp.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 
 #include "geometry/closest_point.hpp"
 
@@ -23,8 +24,13 @@ ClosestPair closest_segment_triangle(const Eigen::Vector3d& p, const Eigen::Vect
                                      const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
 /** Closest points of triangles (a0, a1, a2) (first) and (b0, b1, b2) (second): the best of the
- *  six edge-triangle pairs, so 0 when they intersect. */
+ *  six edge-triangle pairs (closest_segment_triangle, the first strict minimum in the order A's
+ *  edges against B, then B's against A), so 0 when they intersect. With a `cutoff`, terms whose
+ *  bounding boxes are farther apart than it are skipped: the result is the same when the
+ *  distance is at most cutoff, and some distance above cutoff otherwise (the contact query only
+ *  keeps pairs within eps_c). */
 ClosestPair closest_triangle_triangle(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& a2,
-                                      const Eigen::Vector3d& b0, const Eigen::Vector3d& b1, const Eigen::Vector3d& b2);
+                                      const Eigen::Vector3d& b0, const Eigen::Vector3d& b1, const Eigen::Vector3d& b2,
+                                      double cutoff = std::numeric_limits<double>::infinity());
 
 }  // namespace asmplan::motion
