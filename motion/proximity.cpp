@@ -68,15 +68,19 @@ double probes_clearance(const std::vector<PlacedLink>& links, const std::vector<
   return best;
 }
 
-/// Whether every corner of `x` lies more than eps to one side of the plane through p with unit
-/// normal n: then the triangle is farther than eps from any triangle in that plane (the distance
-/// to the plane is linear over x and bounds the distance to the triangle). The margin absorbs the
-/// rounding of the stored normal, so the cull never drops a pair the exact distance keeps.
-bool beyond_plane(const std::array<Vector3d, 3>& x, const Vector3d& n, const Vector3d& p, double eps) {
-  constexpr double kMargin = 1e-9;  // mm
+/// Rounding slack of the plane and box bounds, mm: it absorbs the rounding of the stored normals
+/// and of the exact distances, so a bound never exceeds the distance closest_triangle_triangle
+/// computes.
+constexpr double kBoundMargin = 1e-9;
+
+/// The distance of triangle x from the plane through p with unit normal n when every corner lies
+/// to one side of it, else 0: a lower bound of x's distance to any triangle in that plane (the
+/// distance to the plane is linear over x).
+double plane_gap(const std::array<Vector3d, 3>& x, const Vector3d& n, const Vector3d& p) {
   const double d0 = n.dot(x[0] - p), d1 = n.dot(x[1] - p), d2 = n.dot(x[2] - p);
-  const double limit = eps + kMargin;
-  return (d0 > limit && d1 > limit && d2 > limit) || (d0 < -limit && d1 < -limit && d2 < -limit);
+  if (d0 > 0.0 && d1 > 0.0 && d2 > 0.0) return std::min({d0, d1, d2});
+  if (d0 < 0.0 && d1 < 0.0 && d2 < 0.0) return -std::max({d0, d1, d2});
+  return 0.0;
 }
 
 /// The triangles of s.near (of `into`, its frame) within `limit` of `box` (box
@@ -95,12 +99,14 @@ void near_triangles_in(const Shape& into, const AlignedBox3d& box, double limit,
   }
 }
 
-/// Triangle pairs of a link and a body within eps, in the body's frame S, into s.candidates.
-void pair_candidates(const PlacedLink& link, int l, const StaticBody& body, int b, double eps, Scratch& s) {
+/// Every triangle pair of a link and a body that the box and plane bounds leave, in the body's
+/// frame S, with its lower bound and facing, into s.pending (no exact distance yet).
+void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, int b, double eps, Scratch& s) {
   const Shape& moving = *link.shape;
   const Shape& fixed = *body.shape;
   const Isometry3d T_SL = body.T_WS.inverse() * link.T_WL;
   const auto& order = moving.triangle_order();
+  s.pending.clear();
   for (const Shape::Cluster& c : moving.triangle_clusters()) {
     const AlignedBox3d box = detail::transform_box(c.box, T_SL);
     if (detail::box_distance(box, fixed.bounds()) > eps) continue;
@@ -110,34 +116,89 @@ void pair_candidates(const PlacedLink& link, int l, const StaticBody& body, int 
     for (int i = c.begin; i < c.end && !s.near_triangles.empty(); ++i) {
       const int t = order[static_cast<std::size_t>(i)];
       const auto a = corners(moving.mesh(), t, T_SL);
-      const AlignedBox3d a_box = detail::grown(triangle_box(a[0], a[1], a[2]), eps);
+      const AlignedBox3d a_box = triangle_box(a[0], a[1], a[2]);
+      const AlignedBox3d a_grown = detail::grown(a_box, eps);
       const Vector3d n_moving = T_SL.linear() * moving.normal(t);
       for (const detail::NearTriangle& near : s.near_triangles) {
         const int q = near.triangle;
-        if (fixed.normal(q).isZero() || !a_box.intersects(near.box)) continue;
+        const Vector3d& n_fixed = fixed.normal(q);
+        if (n_fixed.isZero() || !a_grown.intersects(near.box)) continue;
         const auto& f = near.corners;
-        if (beyond_plane(a, fixed.normal(q), f[0], eps) || beyond_plane(f, n_moving, a[0], eps)) continue;
-        const ClosestPair closest = closest_triangle_triangle(a[0], a[1], a[2], f[0], f[1], f[2], eps);
-        if (closest.distance > eps) continue;
-        ContactCandidate candidate;
-        candidate.pair.moving = {l, moving.surface(t)};
-        candidate.pair.fixed = {b, fixed.surface(q)};
-        candidate.pair.point = body.T_WS * closest.on_second;
-        candidate.pair.normal = body.T_WS.linear() * fixed.normal(q);
-        candidate.pair.distance = closest.distance;
-        candidate.facing = n_moving.dot(fixed.normal(q));
-        candidate.moving_triangle = t;
-        candidate.fixed_triangle = q;
-        s.candidates.push_back(candidate);
+        const double gap = std::max(plane_gap(a, n_fixed, f[0]), plane_gap(f, n_moving, a[0]));
+        if (gap > eps + kBoundMargin) continue;
+        detail::PendingPair pending;
+        pending.moving = {l, moving.surface(t)};
+        pending.fixed = {b, fixed.surface(q)};
+        pending.moving_triangle = t;
+        pending.fixed_triangle = q;
+        pending.a = a;
+        pending.f = f;
+        pending.n_fixed = n_fixed;
+        pending.facing = n_moving.dot(n_fixed);
+        pending.bound = std::max(gap, detail::box_distance(a_box, near.box)) - kBoundMargin;
+        s.pending.push_back(pending);
       }
     }
   }
+}
+
+/// The exact distance of a pending pair, as a contact candidate when within eps.
+bool within(const detail::PendingPair& p, const StaticBody& body, double eps, ContactCandidate& out) {
+  const ClosestPair closest = closest_triangle_triangle(p.a[0], p.a[1], p.a[2], p.f[0], p.f[1], p.f[2], eps);
+  if (closest.distance > eps) return false;
+  out.pair.moving = p.moving;
+  out.pair.fixed = p.fixed;
+  out.pair.point = body.T_WS * closest.on_second;
+  out.pair.normal = body.T_WS.linear() * p.n_fixed;
+  out.pair.distance = closest.distance;
+  out.facing = p.facing;
+  out.moving_triangle = p.moving_triangle;
+  out.fixed_triangle = p.fixed_triangle;
+  return true;
 }
 
 /// Tie-free order of candidates of one feature pair: closest first, then by triangles.
 bool closer(const ContactCandidate& x, const ContactCandidate& y) {
   if (x.pair.distance != y.pair.distance) return x.pair.distance < y.pair.distance;
   return std::tie(x.fixed_triangle, x.moving_triangle) < std::tie(y.fixed_triangle, y.moving_triangle);
+}
+
+/** The candidates of s.pending that decide reduce_candidates' result, into s.candidates: per
+ *  feature pair the closest facing pair within eps; when no facing pair is within eps, the most
+ *  opposed pairs within eps. Exact distances are computed in increasing order of the pending
+ *  pairs' lower bounds, and only while a bound can still beat or tie the best found, so the
+ *  result is the one of computing every pair's distance (no other pair can change the rule's). */
+void pair_candidates(const StaticBody& body, double eps, Scratch& s) {
+  const auto split = std::partition(s.pending.begin(), s.pending.end(),
+                                    [](const detail::PendingPair& p) { return p.facing <= -kFacingCos; });
+  std::sort(s.pending.begin(), split, [](const detail::PendingPair& x, const detail::PendingPair& y) {
+    const auto kx = std::tie(x.moving, x.fixed), ky = std::tie(y.moving, y.fixed);
+    return kx != ky ? kx < ky : x.bound < y.bound;
+  });
+  ContactCandidate candidate;
+  for (auto group = s.pending.begin(); group != split;) {
+    const auto end = std::find_if(group, split, [&](const detail::PendingPair& p) {
+      return std::tie(p.moving, p.fixed) != std::tie(group->moving, group->fixed);
+    });
+    bool found = false;
+    ContactCandidate best;
+    for (auto p = group; p != end && !(found && p->bound > best.pair.distance); ++p) {
+      if (!within(*p, body, eps, candidate)) continue;
+      if (!found || closer(candidate, best)) best = candidate;
+      found = true;
+    }
+    if (found) s.candidates.push_back(best);
+    group = end;
+  }
+  if (!s.candidates.empty()) return;
+  // No facing pair within eps: the most opposed pairs within eps, of which reduce_candidates
+  // takes the closest.
+  std::sort(split, s.pending.end(),
+            [](const detail::PendingPair& x, const detail::PendingPair& y) { return x.facing < y.facing; });
+  for (auto p = split; p != s.pending.end(); ++p) {
+    if (!s.candidates.empty() && p->facing > s.candidates.front().facing) break;
+    if (within(*p, body, eps, candidate)) s.candidates.push_back(candidate);
+  }
 }
 
 /// The contact rule of contacts() on one (link, body) pair's candidates, appended to `out`.
@@ -226,7 +287,8 @@ void CollisionWorld::contacts(const MovingBody& body, const Isometry3d& T_WB, st
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       if (detail::box_distance(s.links[l].box_W, boxes_W_[b]) > eps_c_) continue;
       s.candidates.clear();
-      pair_candidates(s.links[l], static_cast<int>(l), bodies_[b], static_cast<int>(b), eps_c_, s);
+      pending_pairs(s.links[l], static_cast<int>(l), bodies_[b], static_cast<int>(b), eps_c_, s);
+      pair_candidates(bodies_[b], eps_c_, s);
       reduce_candidates(s.candidates, out);
     }
   }

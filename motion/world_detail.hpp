@@ -42,6 +42,17 @@ struct ContactCandidate {
   int moving_triangle = -1, fixed_triangle = -1;
 };
 
+/// A triangle pair of the contact query left by the box and plane bounds, in the static body's
+/// frame S, before its exact distance (proximity.cpp).
+struct PendingPair {
+  Feature moving, fixed;
+  int moving_triangle = -1, fixed_triangle = -1;
+  std::array<Eigen::Vector3d, 3> a, f;  ///< the moving and the static triangle's corners
+  Eigen::Vector3d n_fixed = Eigen::Vector3d::Zero();
+  double facing = 0.0;  ///< dot product of the two normals
+  double bound = 0.0;   ///< a lower bound of the exact distance, mm
+};
+
 /// A static body's triangle, in its frame S, that a query keeps after culling by box.
 struct NearTriangle {
   int triangle = -1;
@@ -58,6 +69,7 @@ struct Scratch {
   EdgeSweep edges;
   std::vector<geometry::TriangleRef> near;
   std::vector<NearTriangle> near_triangles;
+  std::vector<PendingPair> pending;
   std::vector<ContactCandidate> candidates;
 };
 Scratch& scratch();
