@@ -234,6 +234,7 @@ CollisionWorld::CollisionWorld(std::vector<StaticBody> bodies, double eps_c) : b
     if (bodies_[i].shape == nullptr) throw std::invalid_argument("CollisionWorld: body " + std::to_string(i) + " has no shape");
     boxes_W_.push_back(detail::transform_box(bodies_[i].shape->bounds(), bodies_[i].T_WS));
   }
+  index_ = std::make_shared<const detail::WorldIndex>(bodies_);
 }
 
 bool CollisionWorld::colliding(const MovingBody& body, const Isometry3d& T_WB) const {

@@ -44,11 +44,16 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "motion/shape.hpp"
 
 namespace asmplan::motion {
+
+namespace detail {
+class WorldIndex;
+}
 
 /// A body of the static scene: its shape placed by T_WS (shape frame S in world W).
 struct StaticBody {
@@ -155,6 +160,9 @@ class CollisionWorld {
   std::vector<StaticBody> bodies_;
   std::vector<Eigen::AlignedBox3d> boxes_W_;  ///< per body, its world box
   double eps_c_;
+  /// The bodies' (and the moving links') triangle hierarchies (motion/triangle_index.hpp); shared
+  /// by copies of the world.
+  std::shared_ptr<const detail::WorldIndex> index_;
 };
 
 }  // namespace asmplan::motion

@@ -52,17 +52,24 @@ Isometry3d interpolate(const Isometry3d& T0, const Vector3d& dp, const Eigen::An
   return T;
 }
 
+/// The body's links at T_WB with their world boxes and triangle indices, into s.links.
+void place_indexed_links(const MovingBody& body, const Isometry3d& T_WB, const detail::WorldIndex& index, Scratch& s) {
+  detail::place_links(body, T_WB, s.links);
+  for (std::size_t l = 0; l < s.links.size(); ++l) s.links[l].index = &index.link(body.links[l].shape);
+}
+
 /// The smallest distance of the probes at depth r between the body at T_WB and the scene, capped.
 double probes_clearance(const std::vector<PlacedLink>& links, const std::vector<StaticBody>& bodies,
-                        const std::vector<AlignedBox3d>& boxes, double r, double cap, Scratch& s) {
+                        const detail::WorldIndex& index, const std::vector<AlignedBox3d>& boxes, double r, double cap,
+                        Scratch& s) {
   double best = cap;
   const double reach = r * Shape::kMaxOffsetScale;
   for (const PlacedLink& link : links) {
     for (std::size_t b = 0; b < bodies.size() && best > 0.0; ++b) {
       if (detail::box_distance(detail::grown(link.box_W, reach), boxes[b]) >= best) continue;
       const Isometry3d T_SL = bodies[b].T_WS.inverse() * link.T_WL;
-      best = detail::probe_distance(*link.shape, *bodies[b].shape, T_SL, r, best, s);
-      best = detail::probe_distance(*bodies[b].shape, *link.shape, T_SL.inverse(), r, best, s);
+      best = detail::probe_distance(*link.shape, index.body(b), *bodies[b].shape, T_SL, r, best, s);
+      best = detail::probe_distance(*bodies[b].shape, *link.index, *link.shape, T_SL.inverse(), r, best, s);
     }
   }
   return best;
@@ -83,25 +90,19 @@ double plane_gap(const std::array<Vector3d, 3>& x, const Vector3d& n, const Vect
   return 0.0;
 }
 
-/// The triangles of s.near (of `into`, its frame) within `limit` of `box` (box
-/// distance), with their corners and box, into s.near_triangles: computed once per cluster of the
-/// other shape instead of once per triangle or probe edge of it (the inner loops of the contact
-/// query and of the sweep probes on a peg in its bore; docs/performance.md). Exact: a triangle
-/// farther from the cluster's box is farther from everything in it.
-void near_triangles_in(const Shape& into, const AlignedBox3d& box, double limit, Scratch& s) {
+/// The triangles of `index` whose boxes are within `limit` of `box`, into s.near_triangles: once
+/// per cluster of the other shape instead of once per triangle or probe edge of it (the inner
+/// loops of the contact query and of the sweep probes). Exact: a triangle farther from the
+/// cluster's box is farther from everything in it.
+void near_triangles_in(const detail::TriangleIndex& index, const AlignedBox3d& box, double limit, Scratch& s) {
   s.near_triangles.clear();
-  const geometry::Mesh& mesh = into.mesh();
-  for (const geometry::TriangleRef& near : s.near) {
-    const auto k = static_cast<std::size_t>(near.triangle);
-    detail::NearTriangle n{near.triangle, {mesh.corner(k, 0), mesh.corner(k, 1), mesh.corner(k, 2)}, {}};
-    n.box = triangle_box(n.corners[0], n.corners[1], n.corners[2]);
-    if (detail::box_distance(box, n.box) <= limit) s.near_triangles.push_back(n);
-  }
+  index.near(box, limit, s.near_triangles);
 }
 
 /// Every triangle pair of a link and a body that the box and plane bounds leave, in the body's
 /// frame S, with its lower bound and facing, into s.pending (no exact distance yet).
-void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, int b, double eps, Scratch& s) {
+void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, const detail::TriangleIndex& index, int b,
+                   double eps, Scratch& s) {
   const Shape& moving = *link.shape;
   const Shape& fixed = *body.shape;
   const Isometry3d T_SL = body.T_WS.inverse() * link.T_WL;
@@ -110,20 +111,18 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, int b,
   for (const Shape::Cluster& c : moving.triangle_clusters()) {
     const AlignedBox3d box = detail::transform_box(c.box, T_SL);
     if (detail::box_distance(box, fixed.bounds()) > eps) continue;
-    s.near.clear();
-    fixed.scene().triangles_near(box.center(), 0.5 * box.diagonal().norm() + eps, s.near);
-    near_triangles_in(fixed, box, eps, s);
+    near_triangles_in(index, box, eps, s);
     for (int i = c.begin; i < c.end && !s.near_triangles.empty(); ++i) {
       const int t = order[static_cast<std::size_t>(i)];
       const auto a = corners(moving.mesh(), t, T_SL);
       const AlignedBox3d a_box = triangle_box(a[0], a[1], a[2]);
       const AlignedBox3d a_grown = detail::grown(a_box, eps);
       const Vector3d n_moving = T_SL.linear() * moving.normal(t);
-      for (const detail::NearTriangle& near : s.near_triangles) {
-        const int q = near.triangle;
-        const Vector3d& n_fixed = fixed.normal(q);
-        if (n_fixed.isZero() || !a_grown.intersects(near.box)) continue;
-        const auto& f = near.corners;
+      for (const detail::IndexedTriangle* near : s.near_triangles) {
+        const int q = near->triangle;
+        const Vector3d& n_fixed = near->normal;
+        if (n_fixed.isZero() || !a_grown.intersects(near->box)) continue;
+        const auto& f = near->corners;
         const double gap = std::max(plane_gap(a, n_fixed, f[0]), plane_gap(f, n_moving, a[0]));
         if (gap > eps + kBoundMargin) continue;
         detail::PendingPair pending;
@@ -135,7 +134,7 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, int b,
         pending.f = f;
         pending.n_fixed = n_fixed;
         pending.facing = n_moving.dot(n_fixed);
-        pending.bound = std::max(gap, detail::box_distance(a_box, near.box)) - kBoundMargin;
+        pending.bound = std::max(gap, detail::box_distance(a_box, near->box)) - kBoundMargin;
         s.pending.push_back(pending);
       }
     }
@@ -226,8 +225,8 @@ void reduce_candidates(std::vector<ContactCandidate>& candidates, std::vector<Co
 
 }  // namespace
 
-double detail::probe_distance(const Shape& from, const Shape& into, const Isometry3d& T_IF, double r, double cap,
-                              Scratch& s) {
+double detail::probe_distance(const Shape& from, const TriangleIndex& into_index, const Shape& into,
+                              const Isometry3d& T_IF, double r, double cap, Scratch& s) {
   double best = cap;
   const double reach = r * Shape::kMaxOffsetScale;
   const auto& vertices = from.skeleton_vertices();
@@ -235,18 +234,16 @@ double detail::probe_distance(const Shape& from, const Shape& into, const Isomet
   for (const Shape::Cluster& c : from.edge_clusters()) {
     const AlignedBox3d box = transform_box(grown(c.box, reach), T_IF);
     if (box_distance(box, into.bounds()) >= best) continue;
-    s.near.clear();
-    into.scene().triangles_near(box.center(), 0.5 * box.diagonal().norm() + best, s.near);
-    near_triangles_in(into, box, best, s);
+    near_triangles_in(into_index, box, best, s);
     for (int e = c.begin; e < c.end && !s.near_triangles.empty(); ++e) {
       const Shape::SkeletonEdge& edge = edges[static_cast<std::size_t>(e)];
       const Vector3d p0 = probe(vertices[static_cast<std::size_t>(edge.a)], r, T_IF);
       const Vector3d p1 = probe(vertices[static_cast<std::size_t>(edge.b)], r, T_IF);
       AlignedBox3d segment_box(p0);
       segment_box.extend(p1);
-      for (const NearTriangle& near : s.near_triangles) {
-        const auto& q = near.corners;
-        if (box_distance(segment_box, near.box) >= best) continue;
+      for (const IndexedTriangle* near : s.near_triangles) {
+        const auto& q = near->corners;
+        if (box_distance(segment_box, near->box) >= best) continue;
         best = std::min(best, closest_segment_triangle(p0, p1, q[0], q[1], q[2]).distance);
         if (best <= 0.0) return 0.0;
       }
@@ -259,7 +256,7 @@ Clearance CollisionWorld::clearance(const MovingBody& body, const Isometry3d& T_
   if (!(max_distance >= 0.0) || !std::isfinite(max_distance))
     throw std::invalid_argument("clearance: max_distance must be finite and >= 0");
   Scratch& s = detail::scratch();
-  detail::place_links(body, T_WB, s.links);
+  place_indexed_links(body, T_WB, *index_, s);
   Clearance result;
   result.distance = max_distance;
   for (std::size_t l = 0; l < s.links.size(); ++l) {
@@ -267,8 +264,8 @@ Clearance CollisionWorld::clearance(const MovingBody& body, const Isometry3d& T_
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       if (detail::box_distance(link.box_W, boxes_W_[b]) > result.distance) continue;
       const Isometry3d T_SL = bodies_[b].T_WS.inverse() * link.T_WL;
-      double d = detail::probe_distance(*link.shape, *bodies_[b].shape, T_SL, 0.0, result.distance, s);
-      d = detail::probe_distance(*bodies_[b].shape, *link.shape, T_SL.inverse(), 0.0, d, s);
+      double d = detail::probe_distance(*link.shape, index_->body(b), *bodies_[b].shape, T_SL, 0.0, result.distance, s);
+      d = detail::probe_distance(*bodies_[b].shape, *link.index, *link.shape, T_SL.inverse(), 0.0, d, s);
       if (d < result.distance) {
         result.distance = d;
         result.link = static_cast<int>(l);
@@ -287,7 +284,7 @@ void CollisionWorld::contacts(const MovingBody& body, const Isometry3d& T_WB, st
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       if (detail::box_distance(s.links[l].box_W, boxes_W_[b]) > eps_c_) continue;
       s.candidates.clear();
-      pending_pairs(s.links[l], static_cast<int>(l), bodies_[b], static_cast<int>(b), eps_c_, s);
+      pending_pairs(s.links[l], static_cast<int>(l), bodies_[b], index_->body(b), static_cast<int>(b), eps_c_, s);
       pair_candidates(bodies_[b], eps_c_, s);
       reduce_candidates(s.candidates, out);
     }
@@ -331,9 +328,9 @@ Sweep CollisionWorld::first_contact(const MovingBody& body, const Isometry3d& T0
   }
   double t = 0.0;
   for (int step = 0; step < kMaxAdvancementSteps; ++step) {
-    detail::place_links(body, interpolate(T0, dp, rotation, t), s.links);
+    place_indexed_links(body, interpolate(T0, dp, rotation, t), *index_, s);
     const double cap = speed * (1.0 - t) + stop;
-    const double d = probes_clearance(s.links, bodies_, boxes_W_, r, cap, s);
+    const double d = probes_clearance(s.links, bodies_, *index_, boxes_W_, r, cap, s);
     if (d >= cap) return result;  // the rest of the motion cannot close the gap
     if (d < stop) {
       result.hit = true;

@@ -9,6 +9,7 @@
 #include "motion/collision_world.hpp"
 #include "motion/edge_sweep.hpp"
 #include "motion/shape.hpp"
+#include "motion/triangle_index.hpp"
 
 namespace asmplan::motion::detail {
 
@@ -33,6 +34,7 @@ struct PlacedLink {
   const Shape* shape = nullptr;
   Eigen::Isometry3d T_WL = Eigen::Isometry3d::Identity();
   Eigen::AlignedBox3d box_W;
+  const TriangleIndex* index = nullptr;  ///< set by the distance queries (proximity.cpp)
 };
 
 /// A triangle pair within eps_c, before the contact rule picks the pairs to report.
@@ -53,13 +55,6 @@ struct PendingPair {
   double bound = 0.0;   ///< a lower bound of the exact distance, mm
 };
 
-/// A static body's triangle, in its frame S, that a query keeps after culling by box.
-struct NearTriangle {
-  int triangle = -1;
-  std::array<Eigen::Vector3d, 3> corners;
-  Eigen::AlignedBox3d box;
-};
-
 /// Per-thread buffers of the queries, so that queries allocate nothing once they have grown.
 struct Scratch {
   std::vector<PlacedLink> links;
@@ -67,8 +62,7 @@ struct Scratch {
   std::vector<geometry::RayHit> hits;
   std::vector<Segment> moving, fixed;
   EdgeSweep edges;
-  std::vector<geometry::TriangleRef> near;
-  std::vector<NearTriangle> near_triangles;
+  std::vector<const IndexedTriangle*> near_triangles;
   std::vector<PendingPair> pending;
   std::vector<ContactCandidate> candidates;
 };
@@ -81,8 +75,9 @@ void place_links(const MovingBody& body, const Eigen::Isometry3d& T_WB, std::vec
 bool probes_meet(const PlacedLink& link, const StaticBody& body, double r, Scratch& s);
 
 /** The distance, below `cap` (else cap), from the probe edges at depth r of `from` to the
- *  surface of `into`; T_IF maps from's frame into into's. Exact (segment-triangle in double). */
-double probe_distance(const Shape& from, const Shape& into, const Eigen::Isometry3d& T_IF, double r, double cap,
-                      Scratch& s);
+ *  surface of `into` (its triangles in `into_index`); T_IF maps from's frame into into's. Exact
+ *  (segment-triangle in double). */
+double probe_distance(const Shape& from, const TriangleIndex& into_index, const Shape& into,
+                      const Eigen::Isometry3d& T_IF, double r, double cap, Scratch& s);
 
 }  // namespace asmplan::motion::detail
