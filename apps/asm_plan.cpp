@@ -91,7 +91,7 @@ int run_plan(PlanRun& o) {
   std::printf("%s: %zu parts, %zu motion plans in %.1f s, %.1f %% of %zu trials available\n", source.c_str(),
               assembly.parts.size(), motion.plans.size(), motion.seconds, 100.0 * result.available_rate(), o.trials.trials);
   // The split a cluster run scales by (docs/performance.md: Beyond one machine).
-  std::fprintf(stderr, "asm-plan: %d ranks: %.2f s in distributed jobs (motion plans, trials), %.2f s in all\n", parallel::ranks(),
+  std::fprintf(stderr, "asm-plan: %d ranks: %.2f s in distributed jobs (grasps, motion plans, trials), %.2f s in all\n", parallel::ranks(),
                parallel::distributed_seconds(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return 0;

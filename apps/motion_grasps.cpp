@@ -21,6 +21,7 @@
 #include "geometry/units.hpp"
 #include "motion/cell.hpp"
 #include "motion/product_grasps.hpp"
+#include "parallel/jobs.hpp"
 #include "relations/relations_io.hpp"
 
 namespace asmplan::cli {
@@ -175,6 +176,7 @@ int run_grasps(const GraspsOptions& o) {
   const motion::Cell cell = o.cell.empty() ? motion::default_cell(assembly) : motion::read_cell(o.cell, assembly);
 
   const ProductGrasps grasps = motion::product_grasps(assembly, cell, parts, options);
+  if (!parallel::is_root()) return 0;  // under mpirun every rank checks its share, the root writes
   if (!o.write_cell.empty()) outputs.set(o.write_cell, motion::cell_json(cell));
   outputs.set(o.output, grasps_json(o, assembly, cell, grasps).dump(1) + "\n");
   outputs.commit();

@@ -55,8 +55,11 @@ struct ProductGrasps {
  * Candidates (grasp_candidates) of each part in `parts` and check_grasp in every context, the
  * arm's reach through Reachability::continuing_check on the cell's arm (IK seeded along each
  * part's sorted candidates within one context). The product stands on the fixture at T_WX
- * T_X_A of each placement; every part rests in its tray as the cell says. Parallel over (part,
- * context) with TBB; the result does not depend on the thread count.
+ * T_X_A of each placement; every part rests in its tray as the cell says. The candidates (one job
+ * per part) and the checks (one job per (part, context)) are parallel::distribute jobs (issue 13):
+ * over the ranks of an MPI run and their threads, merged in index order, so the result does not
+ * depend on the rank or thread count. Collective: every rank calls it with the same arguments,
+ * outside a distribute job; not recorded in a checkpoint (a resumed run computes it again).
  * @pre every index in `parts` < assembly.parts.size(); every part in a tray of `cell`.
  * @throws ArmError when the cell's arm cannot be built.
  */

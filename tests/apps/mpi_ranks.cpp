@@ -1,5 +1,6 @@
 // The tools under mpirun (issue 13, built with ASMPLAN_MPI): asm-sequence's plan.json and
-// pareto.csv, asm-motion data's relations.json (its motion section) and asm-plan's three files
+// pareto.csv, asm-motion data's relations.json (its motion section), asm-motion grasps'
+// grasps.json and asm-plan's three files
 // from 2 and 3 oversubscribed ranks, with 1 or 2 threads each, equal the one-process run's byte
 // for byte; a checkpoint written by one process is resumed by 3 ranks to the same output.
 #include "tests/apps/cli_harness.hpp"
@@ -91,6 +92,18 @@ TEST_F(MpiRuns, MotionSectionEqualsTheOneProcessRun) {
   ASSERT_EQ(three.exit_code, 0) << three.err;
   expect_same({"one.json", "one.json"}, {"two.json", "three.json"});
   EXPECT_NE(slurp(work("one.json")).find("\"motion\""), std::string::npos);
+}
+
+TEST_F(MpiRuns, GraspsEqualTheOneProcessRun) {
+  // product_grasps' candidates (per part) and checks (per part and context) are distribute jobs.
+  const std::string common = tool("asm-motion") + " grasps " + chainsaw() + " --placements 2";
+  ASSERT_EQ(alone(common + " --threads 1 -o one.json").exit_code, 0);
+  const Result two = ranks(2, common + " --threads 1 -o two.json");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const Result three = ranks(3, common + " --threads 2 -o three.json");
+  ASSERT_EQ(three.exit_code, 0) << three.err;
+  expect_same({"one.json", "one.json"}, {"two.json", "three.json"});
+  EXPECT_NE(slurp(work("one.json")).find("assembled/1"), std::string::npos);
 }
 
 TEST_F(MpiRuns, PlanOutputsEqualTheOneProcessRun) {

@@ -2,12 +2,15 @@
 // 40-part product (a base plate carrying a grid of 39 blocks, one OBJ file per part) planned by
 // `mpirun -np 1` and `-np 2`, one thread per rank, on the same machine, each rank in its own
 // session (see plan()). The tool reports the
-// seconds it spent in distributed jobs (motion plans, trials); the rest of a run (start-up,
-// reading, relations, grasps, merging, writing) is the serial part. Checks, failing the exit
-// status: the two runs write the same bytes, and the parallel efficiency of the distributable
-// part, D1 / (2 D2), is at least 85 %.
+// seconds it spent in distributed jobs (grasps, motion plans, trials); the rest of a run
+// (start-up, reading, relations, merging, writing) is the serial part. Besides wall time it
+// reports the CPU seconds of all ranks (the children's rusage) and the load average before each
+// run, so a figure measured on a loaded machine can be told from the code's. Checks, failing the
+// exit status: the two runs write the same bytes, and the parallel efficiency of the
+// distributable part, D1 / (2 D2), is at least 85 %.
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -62,8 +65,24 @@ std::string slurp(const fs::path& file) {
 
 struct Run {
   double wall = 0.0, distributed = 0.0;
+  double cpu = 0.0;   ///< user + system seconds of every process of the run
+  double load = 0.0;  ///< the machine's 1-minute load average when the run started
   bool ok = false;
 };
+
+/// User + system seconds of the waited-for children so far (mpirun, its ranks, their setsid).
+double children_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+double load_average() {
+  double load = 0.0;
+  std::ifstream("/proc/loadavg") >> load;
+  return load;
+}
 Run runs[3];  // by rank count
 fs::path root;
 
@@ -79,10 +98,13 @@ Run plan(int ranks) {
                               " setsid -w " + ASMPLAN_BINARY_DIR + "/apps/asm-plan " + (root / "product").string() + " -o " + out.string() +
                               " --threads 1 --max-context 2 --placements 1 --iterations 150 --trials 40 --generations 60 > " +
                               (out / "stdout").string() + " 2> " + (out / "stderr").string();
-  const auto start = std::chrono::steady_clock::now();
   Run r;
+  r.load = load_average();
+  const double cpu_before = children_cpu_seconds();
+  const auto start = std::chrono::steady_clock::now();
   r.ok = std::system(command.c_str()) == 0;
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.cpu = children_cpu_seconds() - cpu_before;
   // "asm-plan: N ranks: X s in distributed jobs (...), Y s in all"
   const std::string err = slurp(out / "stderr");
   const std::size_t at = err.rfind(" ranks: ");
@@ -98,6 +120,8 @@ void BM_Plan40(benchmark::State& state) {
   }
   state.counters["distributed_s"] = runs[ranks].distributed;
   state.counters["serial_s"] = runs[ranks].wall - runs[ranks].distributed;
+  state.counters["cpu_s"] = runs[ranks].cpu;
+  state.counters["load"] = runs[ranks].load;
   if (!runs[ranks].ok) state.SkipWithError("asm-plan failed or did not report its distributed seconds");
 }
 BENCHMARK(BM_Plan40)->ArgName("ranks")->Arg(1)->Arg(2)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
@@ -116,10 +140,12 @@ int main(int argc, char** argv) {
         status = 1;
       }
     const double efficiency = runs[1].distributed / (2.0 * runs[2].distributed);
-    std::printf("40 parts: 1 rank %.1f s (%.1f s distributed, %.1f s serial); 2 ranks %.1f s (%.1f s distributed); "
-                "efficiency of the distributable part %.1f %% (gate %.0f %%)\n",
-                runs[1].wall, runs[1].distributed, runs[1].wall - runs[1].distributed, runs[2].wall, runs[2].distributed,
-                100.0 * efficiency, 100.0 * kEfficiencyGate);
+    std::printf("40 parts: 1 rank %.1f s (%.1f s distributed, %.1f s serial, %.1f s CPU, load %.1f); 2 ranks %.1f s "
+                "(%.1f s distributed, %.1f s serial, %.1f s CPU, load %.1f); efficiency of the distributable part %.1f %% "
+                "(gate %.0f %%)\n",
+                runs[1].wall, runs[1].distributed, runs[1].wall - runs[1].distributed, runs[1].cpu, runs[1].load, runs[2].wall,
+                runs[2].distributed, runs[2].wall - runs[2].distributed, runs[2].cpu, runs[2].load, 100.0 * efficiency,
+                100.0 * kEfficiencyGate);
     if (efficiency < kEfficiencyGate) status = 1;
   } else if (parsed) {
     status = 1;
