@@ -1,6 +1,15 @@
-add_library(asmplan_cli STATIC ${CMAKE_CURRENT_SOURCE_DIR}/cli.cpp)
+# cli.cpp: what every tool shares; input_relations.cpp: relations.json read by rank 0 alone
+# (apps/inputs.hpp, issue 13).
+add_library(asmplan_cli STATIC ${CMAKE_CURRENT_SOURCE_DIR}/cli.cpp ${CMAKE_CURRENT_SOURCE_DIR}/input_relations.cpp)
 target_include_directories(asmplan_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(asmplan_cli PUBLIC CLI11::CLI11 PRIVATE asmplan_parallel asmplan_warnings)
+target_link_libraries(asmplan_cli PUBLIC CLI11::CLI11 PRIVATE asmplan_parallel asmplan_relations_model asmplan_warnings)
+
+# The product and its cell read by rank 0 alone (apps/inputs.hpp): the tools that load a product.
+if(TARGET asmplan_motion)
+  add_library(asmplan_cli_product STATIC ${CMAKE_CURRENT_SOURCE_DIR}/input_product.cpp)
+  target_include_directories(asmplan_cli_product PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(asmplan_cli_product PUBLIC asmplan_motion asmplan_geometry PRIVATE asmplan_parallel asmplan_warnings)
+endif()
 
 add_executable(asm-relations asm_relations.cpp)
 target_link_libraries(asm-relations PRIVATE asmplan_cli asmplan_relations asmplan_geometry
@@ -13,7 +22,7 @@ target_link_libraries(asm-sequence PRIVATE asmplan_cli asmplan_sequencing asmpla
 # asm-motion: one main and one file per subcommand (apps/motion_commands.hpp).
 if(TARGET asmplan_motion)
   add_executable(asm-motion asm_motion.cpp motion_grasps.cpp motion_plan.cpp motion_data.cpp)
-  target_link_libraries(asm-motion PRIVATE asmplan_cli asmplan_motion asmplan_relations_model asmplan_geometry
+  target_link_libraries(asm-motion PRIVATE asmplan_cli asmplan_cli_product asmplan_motion asmplan_relations_model asmplan_geometry
     nlohmann_json::nlohmann_json asmplan_warnings TBB::tbb)
 endif()
 
@@ -46,6 +55,6 @@ target_link_libraries(asm-report PRIVATE asmplan_cli asmplan_report asmplan_warn
 # asm-plan (issue 10): relations, Algorithm 2 and the optimised order in one run.
 if(TARGET asmplan_motion)
   add_executable(asm-plan asm_plan.cpp)
-  target_link_libraries(asm-plan PRIVATE asmplan_cli asmplan_report asmplan_motion asmplan_sequencing asmplan_relations
+  target_link_libraries(asm-plan PRIVATE asmplan_cli asmplan_cli_product asmplan_report asmplan_motion asmplan_sequencing asmplan_relations
     asmplan_relations_model asmplan_geometry nlohmann_json::nlohmann_json asmplan_warnings TBB::tbb)
 endif()

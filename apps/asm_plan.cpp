@@ -13,6 +13,7 @@
 #include <tbb/global_control.h>
 
 #include "apps/cli.hpp"
+#include "apps/inputs.hpp"
 #include "apps/report/inputs.hpp"
 #include "apps/report/page.hpp"
 #include "geometry/errors.hpp"
@@ -48,17 +49,19 @@ int run_plan(PlanRun& o) {
   validate(o);
   const std::filesystem::path dir(o.output);
   cli::OutputSet outputs({o.input});
-  if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
-  outputs.claim_directory(dir, "-o");
-  for (const char* name : {"relations.json", "plan.json", "pareto.csv", "report.html"}) outputs.claim(dir / name, "-o");
+  parallel::on_root([&] {  // the root alone writes: the outputs are its paths
+    if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
+    outputs.claim_directory(dir, "-o");
+    for (const char* name : {"relations.json", "plan.json", "pareto.csv", "report.html"}) outputs.claim(dir / name, "-o");
+  });
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
 
-  const geometry::Assembly assembly = geometry::load_assembly(o.input, geometry::LoadOptions{o.unit, {}});
+  const geometry::Assembly assembly = load_assembly_on_root(o.input, geometry::LoadOptions{o.unit, {}});
   relations::RelationSet relations = relations::analyze(assembly, {});
   const bool root = parallel::is_root();  // under mpirun every rank computes, the root reports and writes
   if (root) std::cerr << "asm-plan: relations: " << relations.contacts.size() << " ordered contacts\n";
-  const motion::Cell cell = o.cell.empty() ? motion::default_cell(assembly) : motion::read_cell(o.cell, assembly);
+  const motion::Cell cell = cell_on_root(o.cell, assembly);
   o.motion.progress = [](std::size_t done, std::size_t total, double seconds) {
     if (done % std::max<std::size_t>(1, total / 20) != 0 && done != total) return;
     std::fprintf(stderr, "asm-plan: motion: %zu/%zu plans, %.1f s, about %.0f s left\n", done, total, seconds,

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "apps/cli.hpp"
+#include "apps/inputs.hpp"
 #include "geometry/errors.hpp"
 #include "parallel/checkpoint.hpp"
 #include "parallel/jobs.hpp"
@@ -138,15 +139,17 @@ int run(int argc, char** argv) {
   apply_numeric_options(numbers, options);
   // Checked before the run: an output that is the input or the other output, or cannot be written.
   cli::OutputSet outputs({input});
-  if (!output.empty()) outputs.claim(output, "-o");
-  if (!pareto.empty()) outputs.claim(pareto, "--pareto");
-  if (!checkpoint.empty()) outputs.add_inputs({checkpoint}, "--checkpoint");
-  if (!compare.empty()) outputs.claim(compare, "--compare-algorithms");
+  parallel::on_root([&] {  // the root alone writes: the outputs are its paths
+    if (!output.empty()) outputs.claim(output, "-o");
+    if (!pareto.empty()) outputs.claim(pareto, "--pareto");
+    if (!checkpoint.empty()) outputs.add_inputs({checkpoint}, "--checkpoint");
+    if (!compare.empty()) outputs.claim(compare, "--compare-algorithms");
+  });
   ProblemOptions problem_options;
   problem_options.feasibility = parse_feasibility(feasibility);
   problem_options.objectives = parse_objectives(objectives);
 
-  const relations::RelationSet relations = relations::read_relations(input);
+  const relations::RelationSet relations = cli::read_relations_on_root(input);
   const AssemblyProblem problem(relations, problem_options);
   for (const auto& warning : problem.warnings())
     if (parallel::is_root()) std::cerr << "asm-sequence: warning: " << warning << "\n";

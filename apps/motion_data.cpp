@@ -12,6 +12,7 @@
 #include <tbb/global_control.h>
 
 #include "apps/cli.hpp"
+#include "apps/inputs.hpp"
 #include "apps/motion_commands.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
@@ -79,23 +80,25 @@ std::uint64_t run_key(const DataOptions& o) {
 int run_data(const DataOptions& o) {
   motion::check_options(o.algorithm);
   cli::OutputSet outputs({o.input});
-  outputs.add_inputs({o.relations}, "--relations");
-  if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
-  outputs.claim(o.output, "-o");
-  if (!o.policies.empty()) outputs.claim_directory(o.policies, "--policies");
-  if (!o.checkpoint.empty()) outputs.add_inputs({o.checkpoint}, "--checkpoint");
+  parallel::on_root([&] {  // the root alone writes: the outputs are its paths
+    outputs.add_inputs({o.relations}, "--relations");
+    if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
+    outputs.claim(o.output, "-o");
+    if (!o.policies.empty()) outputs.claim_directory(o.policies, "--policies");
+    if (!o.checkpoint.empty()) outputs.add_inputs({o.checkpoint}, "--checkpoint");
+  });
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
 
-  geometry::Assembly assembly = geometry::load_assembly(o.input, geometry::LoadOptions{o.unit, {}});
-  relations::RelationSet relations = relations::read_relations(o.relations);
+  geometry::Assembly assembly = load_assembly_on_root(o.input, geometry::LoadOptions{o.unit, {}});
+  relations::RelationSet relations = read_relations_on_root(o.relations);
   motion::Algorithm2Options options = o.algorithm;
   options.eps_c = apply_relations(relations, o.relations, assembly);
   check_part_order(relations, assembly, o.relations);
   options.progress = progress_printer();
   options.keep_policies = !o.policies.empty();
   options.input = std::filesystem::path(o.input).filename().string();
-  const motion::Cell cell = o.cell.empty() ? motion::default_cell(assembly) : motion::read_cell(o.cell, assembly);
+  const motion::Cell cell = cell_on_root(o.cell, assembly);
 
   std::unique_ptr<parallel::Checkpoint> record;
   parallel::on_root([&] {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "apps/cli.hpp"
+#include "apps/inputs.hpp"
 #include "apps/motion_commands.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
@@ -161,19 +162,21 @@ std::string summary_table(const geometry::Assembly& assembly, const ProductGrasp
 int run_grasps(const GraspsOptions& o) {
   if (o.placements < 1) throw InputError("--placements must be at least 1, got " + std::to_string(o.placements));
   cli::OutputSet outputs({o.input});
-  if (!o.relations.empty()) outputs.add_inputs({o.relations}, "--relations");
-  if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
-  outputs.claim(o.output, "-o");
-  if (!o.write_cell.empty()) outputs.claim(o.write_cell, "--write-cell");
+  parallel::on_root([&] {  // the root alone writes: the outputs are its paths
+    if (!o.relations.empty()) outputs.add_inputs({o.relations}, "--relations");
+    if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
+    outputs.claim(o.output, "-o");
+    if (!o.write_cell.empty()) outputs.claim(o.write_cell, "--write-cell");
+  });
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
 
-  geometry::Assembly assembly = geometry::load_assembly(o.input, geometry::LoadOptions{o.unit, {}});
+  geometry::Assembly assembly = load_assembly_on_root(o.input, geometry::LoadOptions{o.unit, {}});
   motion::ProductGraspOptions options;
   options.placements = o.placements;
-  if (!o.relations.empty()) options.eps_c = apply_relations(relations::read_relations(o.relations), o.relations, assembly);
+  if (!o.relations.empty()) options.eps_c = apply_relations(read_relations_on_root(o.relations), o.relations, assembly);
   const std::vector<std::size_t> parts = selected_parts(assembly, o.parts);
-  const motion::Cell cell = o.cell.empty() ? motion::default_cell(assembly) : motion::read_cell(o.cell, assembly);
+  const motion::Cell cell = cell_on_root(o.cell, assembly);
 
   const ProductGrasps grasps = motion::product_grasps(assembly, cell, parts, options);
   if (!parallel::is_root()) return 0;  // under mpirun every rank checks its share, the root writes

@@ -20,35 +20,15 @@ namespace {
 // feasibility decodes to exactly what the rank that computed it had (byte-identical outputs for
 // any rank and thread count, issue 13).
 
-void write_pose(parallel::ByteWriter& out, const Eigen::Isometry3d& pose) {
-  for (Eigen::Index k = 0; k < 16; ++k) out.f64(pose.matrix()(k));
-}
-
-Eigen::Isometry3d read_pose(parallel::ByteReader& in) {
-  Eigen::Isometry3d pose;
-  for (Eigen::Index k = 0; k < 16; ++k) pose.matrix()(k) = in.f64();
-  return pose;
-}
-
-void write_vector(parallel::ByteWriter& out, const Eigen::Vector3d& v) {
-  for (Eigen::Index k = 0; k < 3; ++k) out.f64(v(k));
-}
-
-Eigen::Vector3d read_vector(parallel::ByteReader& in) {
-  Eigen::Vector3d v;
-  for (Eigen::Index k = 0; k < 3; ++k) v(k) = in.f64();
-  return v;
-}
-
 std::string encode_candidates(const std::vector<Grasp>& candidates) {
   parallel::ByteWriter out;
   out.u64(candidates.size());
   for (const Grasp& g : candidates) {
     out.u64(static_cast<std::uint64_t>(g.tool));
-    write_pose(out, g.T_AG);
+    out.dense(g.T_AG.matrix());
     out.f64(g.width);
-    write_vector(out, g.contact_positive);
-    write_vector(out, g.contact_negative);
+    out.dense(g.contact_positive);
+    out.dense(g.contact_negative);
     out.f64(g.com_distance);
     out.f64(g.pad_area);
   }
@@ -60,10 +40,10 @@ std::vector<Grasp> decode_candidates(const std::string& bytes) {
   std::vector<Grasp> candidates(in.u64());
   for (Grasp& g : candidates) {
     g.tool = static_cast<Tool>(in.u64());
-    g.T_AG = read_pose(in);
+    in.dense(g.T_AG.matrix());
     g.width = in.f64();
-    g.contact_positive = read_vector(in);
-    g.contact_negative = read_vector(in);
+    in.dense(g.contact_positive);
+    in.dense(g.contact_negative);
     g.com_distance = in.f64();
     g.pad_area = in.f64();
   }

@@ -2,6 +2,7 @@
 /// A job's result as bytes (parallel/jobs.hpp, parallel/checkpoint.hpp): fixed-width little-endian
 /// integers and doubles by their bits, so a result decodes to exactly what the job computed on
 /// whichever rank ran it (byte-identical merged outputs, issue 13).
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -33,6 +34,11 @@ class ByteWriter {
   void f64s(const std::vector<double>& v) {
     u64(v.size());
     for (double x : v) f64(x);
+  }
+  /// A fixed-size matrix of doubles (an Eigen vector, matrix, or a pose's matrix()), entry by entry.
+  template <class Dense>
+  void dense(const Dense& m) {
+    for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(m.size()); ++k) f64(m.data()[k]);
   }
   [[nodiscard]] std::string bytes() && { return std::move(out_); }
 
@@ -82,6 +88,11 @@ class ByteReader {
     v.reserve(n);
     for (std::uint64_t k = 0; k < n; ++k) v.push_back(f64());
     return v;
+  }
+  /// Fills a fixed-size matrix ByteWriter::dense wrote.
+  template <class Dense>
+  void dense(Dense& m) {
+    for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(m.size()); ++k) m.data()[k] = f64();
   }
   [[nodiscard]] bool done() const { return at_ == bytes_.size(); }
 

@@ -18,6 +18,13 @@ double now() { return std::chrono::duration<double>(std::chrono::steady_clock::n
 
 double distributed_seconds() { return distributed.load(); }
 
+void on_root(const std::function<void()>& f) {
+  (void)from_root([&] {
+    f();
+    return std::string();
+  });
+}
+
 }  // namespace asmplan::parallel
 
 namespace asmplan::parallel::detail {

@@ -61,9 +61,13 @@ std::vector<std::string> distribute(const Jobs& jobs, const Records& records = {
 /// against which the serial rest (reading, merging, writing) is measured (docs/performance.md).
 double distributed_seconds();
 
-/// Runs `f` on the root only (reading a checkpoint, a file only the root may touch): an
-/// InputError it throws is thrown on every rank with the same message, any other failure as a
+/// Runs `read` on the root only and returns its bytes on every rank: how the root alone reads a
+/// run's inputs (apps/inputs.hpp; no file system shared by the ranks is needed). An InputError it
+/// throws is thrown on every rank with the same message, any other failure as a
 /// std::runtime_error, so all ranks leave together. Collective.
+std::string from_root(const std::function<std::string()>& read);
+
+/// from_root for work without a result (reading a checkpoint, a file only the root may touch).
 void on_root(const std::function<void()>& f);
 
 }  // namespace asmplan::parallel

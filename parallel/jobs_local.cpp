@@ -11,6 +11,6 @@ int ranks() { return 1; }
 
 std::vector<std::string> distribute(const Jobs& jobs, const Records& records) { return detail::distribute_here(jobs, records); }
 
-void on_root(const std::function<void()>& f) { f(); }
+std::string from_root(const std::function<std::string()>& read) { return read(); }
 
 }  // namespace asmplan::parallel

@@ -249,16 +249,16 @@ std::vector<std::string> distribute(const Jobs& jobs, const Records& records) {
   return results;
 }
 
-void on_root(const std::function<void()>& f) {
-  if (ranks() == 1) return f();
+std::string from_root(const std::function<std::string()>& read) {
+  if (ranks() == 1) return read();
   enum : std::uint64_t { ok = 0, input_error = 1, other_error = 2 };
   std::string status;
   if (is_root()) {
     ByteWriter out;
     try {
-      f();
+      std::string bytes = read();
       out.u64(ok);
-      out.text("");
+      out.text(bytes);
     } catch (const InputError& e) {
       out.u64(input_error);
       out.text(e.what());
@@ -271,9 +271,10 @@ void on_root(const std::function<void()>& f) {
   broadcast_bytes(status);
   ByteReader in(status);
   const std::uint64_t kind = in.u64();
-  const std::string message = in.text();
-  if (kind == input_error) throw InputError(message);
-  if (kind == other_error) throw std::runtime_error(message);
+  std::string payload = in.text();
+  if (kind == input_error) throw InputError(payload);
+  if (kind == other_error) throw std::runtime_error(payload);
+  return payload;
 }
 
 }  // namespace asmplan::parallel

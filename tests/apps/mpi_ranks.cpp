@@ -1,9 +1,11 @@
 // The tools under mpirun (issue 13, built with ASMPLAN_MPI): asm-sequence's plan.json and
 // pareto.csv, asm-motion data's relations.json (its motion section), asm-motion grasps'
-// grasps.json and asm-plan's three files
-// from 2 and 3 oversubscribed ranks, with 1 or 2 threads each, equal the one-process run's byte
-// for byte; a checkpoint written by one process is resumed by 3 ranks to the same output.
+// grasps.json and asm-plan's three files from 2 and 3 oversubscribed ranks, with 1 or 2 threads
+// each, equal the one-process run's byte for byte, also when only rank 0 can read the input
+// files; a checkpoint written by one process is resumed by 3 ranks to the same output.
 #include "tests/apps/cli_harness.hpp"
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -113,6 +115,62 @@ TEST_F(MpiRuns, PlanOutputsEqualTheOneProcessRun) {
   const Result two = ranks(2, common + " --threads 1 -o two");
   ASSERT_EQ(two.exit_code, 0) << two.err;
   expect_same({"one/relations.json", "one/plan.json", "one/pareto.csv"}, {"two/relations.json", "two/plan.json", "two/pareto.csv"});
+}
+
+/// Rank 0 alone reads the inputs (apps/inputs.hpp): OpenMPI's MPMD form starts rank 0 in `a` and
+/// rank 1 in `b`, and the relative input paths (the product, relations.json, cell.json) exist only
+/// under `a`, as on two nodes without a shared file system.
+class RootReads : public MpiRuns {
+ protected:
+  void SetUp() override {
+    MpiRuns::SetUp();
+    fs::create_directories(work("a"));
+    fs::create_directories(work("b"));
+    fs::copy(fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw", work("a/chainsaw"), fs::copy_options::recursive);
+  }
+  /// `arguments` run alone in `a` (the reference); its exit code.
+  int alone_in_a(const std::string& arguments) const {
+    const std::string line = "cd " + quoted(work("a")) + " && " + arguments + " > /dev/null 2>&1";
+    return std::system(line.c_str());
+  }
+  /// `arguments` as rank 0 in `a` and rank 1 in `b`.
+  Result split(const std::string& arguments) const {
+    return run("--oversubscribe --allow-run-as-root -np 1 --wdir " + quoted(work("a")) + " " + arguments + " : -np 1 --wdir " +
+               quoted(work("b")) + " " + arguments);
+  }
+};
+
+TEST_F(RootReads, OutputsEqualTheOneProcessRunWithInputsOnRankZerosFolderOnly) {
+  ASSERT_EQ(alone_in_a(tool("asm-relations") + " chainsaw/assembly.json -o relations.json"), 0);
+  ASSERT_EQ(alone_in_a(tool("asm-motion") + " grasps chainsaw/assembly.json --placements 1 --write-cell cell.json -o grasps.json"), 0);
+  const std::string data = tool("asm-motion") +
+                           " data chainsaw/assembly.json --relations relations.json --cell cell.json --planner rrtconnect "
+                           "--max-context 1 --placements 1 --iterations 60 --time-limit 60 --threads 1 -o ";
+  ASSERT_EQ(alone_in_a(data + "one.json"), 0);
+  const Result motion = split(data + "two.json");
+  ASSERT_EQ(motion.exit_code, 0) << motion.err;
+  EXPECT_EQ(slurp(work("a/two.json")), slurp(work("a/one.json")));
+  EXPECT_NE(slurp(work("a/one.json")).find("\"motion\""), std::string::npos);
+
+  const std::string sequence = tool("asm-sequence") + " one.json --trials 6 --generations 20 --threads 1 -o ";
+  ASSERT_EQ(alone_in_a(sequence + "plan_one.json"), 0);
+  const Result plan = split(sequence + "plan_two.json");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  EXPECT_EQ(slurp(work("a/plan_two.json")), slurp(work("a/plan_one.json")));
+  // Rank 1 wrote nothing in its own folder.
+  EXPECT_TRUE(fs::is_empty(work("b")));
+}
+
+TEST_F(RootReads, ABadInputOnRankZeroEndsBothRanksWithOneLine) {
+  // The product exists only in `a`, the cell nowhere: rank 0 fails reading the cell, and rank 1,
+  // which reads nothing, leaves with the error rank 0 broadcast instead of waiting for the cell.
+  const Result r = split(tool("asm-motion") + " grasps chainsaw/assembly.json --cell missing.json -o grasps.json");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const std::vector<std::string> lines = tool_lines(r.err);
+  ASSERT_EQ(lines.size(), 1U) << r.err;
+  EXPECT_EQ(lines[0], "asm-motion: error: missing.json: no such file");
+  EXPECT_FALSE(fs::exists(work("a/grasps.json")));
+  EXPECT_TRUE(fs::is_empty(work("b")));
 }
 
 TEST_F(MpiRuns, BadInputExitsTwoOnEveryRank) {
