@@ -140,12 +140,17 @@ int main(int argc, char** argv) {
         status = 1;
       }
     const double efficiency = runs[1].distributed / (2.0 * runs[2].distributed);
+    // The same ratio at the cores each run got on average (CPU / wall; 1 and 2 on an idle
+    // machine, where it equals `efficiency`): on a machine others load it tells the code's loss
+    // from the load's. Conservative: the 2-rank run's CPU includes its repeated serial part.
+    const double share1 = runs[1].cpu / runs[1].wall, share2 = runs[2].cpu / runs[2].wall;
+    const double efficiency_at_share = runs[1].distributed * share1 / (share2 * runs[2].distributed);
     std::printf("40 parts: 1 rank %.1f s (%.1f s distributed, %.1f s serial, %.1f s CPU, load %.1f); 2 ranks %.1f s "
                 "(%.1f s distributed, %.1f s serial, %.1f s CPU, load %.1f); efficiency of the distributable part %.1f %% "
-                "(gate %.0f %%)\n",
+                "(gate %.0f %%); at the cores each run got (%.2f, %.2f) %.1f %%\n",
                 runs[1].wall, runs[1].distributed, runs[1].wall - runs[1].distributed, runs[1].cpu, runs[1].load, runs[2].wall,
                 runs[2].distributed, runs[2].wall - runs[2].distributed, runs[2].cpu, runs[2].load, 100.0 * efficiency,
-                100.0 * kEfficiencyGate);
+                100.0 * kEfficiencyGate, share1, share2, 100.0 * efficiency_at_share);
     if (efficiency < kEfficiencyGate) status = 1;
   } else if (parsed) {
     status = 1;
