@@ -25,12 +25,6 @@ Eigen::AlignedBox3d grown(const Eigen::AlignedBox3d& box, double margin) {
   return {box.min().array() - margin, box.max().array() + margin};
 }
 
-double box_distance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
-  if (a.isEmpty() || b.isEmpty()) return std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d gap = (b.min() - a.max()).cwiseMax(a.min() - b.max()).cwiseMax(0.0);
-  return gap.norm();
-}
-
 Scratch& scratch() {
   thread_local Scratch s;
   return s;

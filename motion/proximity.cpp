@@ -60,16 +60,16 @@ void place_indexed_links(const MovingBody& body, const Isometry3d& T_WB, const d
 
 /// The smallest distance of the probes at depth r between the body at T_WB and the scene, capped.
 double probes_clearance(const std::vector<PlacedLink>& links, const std::vector<StaticBody>& bodies,
-                        const detail::WorldIndex& index, const std::vector<AlignedBox3d>& boxes, double r, double cap,
-                        Scratch& s) {
+                        const detail::WorldIndex& index, const std::vector<AlignedBox3d>& boxes, double r,
+                        double cap) {
   double best = cap;
   const double reach = r * Shape::kMaxOffsetScale;
   for (const PlacedLink& link : links) {
     for (std::size_t b = 0; b < bodies.size() && best > 0.0; ++b) {
       if (detail::box_distance(detail::grown(link.box_W, reach), boxes[b]) >= best) continue;
       const Isometry3d T_SL = bodies[b].T_WS.inverse() * link.T_WL;
-      best = detail::probe_distance(*link.shape, index.body(b), *bodies[b].shape, T_SL, r, best, s);
-      best = detail::probe_distance(*bodies[b].shape, *link.index, *link.shape, T_SL.inverse(), r, best, s);
+      best = detail::probe_distance(*link.shape, index.body(b), *bodies[b].shape, T_SL, r, best);
+      best = detail::probe_distance(*bodies[b].shape, *link.index, *link.shape, T_SL.inverse(), r, best);
     }
   }
   return best;
@@ -226,7 +226,7 @@ void reduce_candidates(std::vector<ContactCandidate>& candidates, std::vector<Co
 }  // namespace
 
 double detail::probe_distance(const Shape& from, const TriangleIndex& into_index, const Shape& into,
-                              const Isometry3d& T_IF, double r, double cap, Scratch& s) {
+                              const Isometry3d& T_IF, double r, double cap) {
   double best = cap;
   const double reach = r * Shape::kMaxOffsetScale;
   const auto& vertices = from.skeleton_vertices();
@@ -234,19 +234,11 @@ double detail::probe_distance(const Shape& from, const TriangleIndex& into_index
   for (const Shape::Cluster& c : from.edge_clusters()) {
     const AlignedBox3d box = transform_box(grown(c.box, reach), T_IF);
     if (box_distance(box, into.bounds()) >= best) continue;
-    near_triangles_in(into_index, box, best, s);
-    for (int e = c.begin; e < c.end && !s.near_triangles.empty(); ++e) {
+    for (int e = c.begin; e < c.end; ++e) {
       const Shape::SkeletonEdge& edge = edges[static_cast<std::size_t>(e)];
-      const Vector3d p0 = probe(vertices[static_cast<std::size_t>(edge.a)], r, T_IF);
-      const Vector3d p1 = probe(vertices[static_cast<std::size_t>(edge.b)], r, T_IF);
-      AlignedBox3d segment_box(p0);
-      segment_box.extend(p1);
-      for (const IndexedTriangle* near : s.near_triangles) {
-        const auto& q = near->corners;
-        if (box_distance(segment_box, near->box) >= best) continue;
-        best = std::min(best, closest_segment_triangle(p0, p1, q[0], q[1], q[2]).distance);
-        if (best <= 0.0) return 0.0;
-      }
+      best = into_index.segment_distance(probe(vertices[static_cast<std::size_t>(edge.a)], r, T_IF),
+                                         probe(vertices[static_cast<std::size_t>(edge.b)], r, T_IF), best);
+      if (best <= 0.0) return 0.0;
     }
   }
   return best;
@@ -264,8 +256,8 @@ Clearance CollisionWorld::clearance(const MovingBody& body, const Isometry3d& T_
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       if (detail::box_distance(link.box_W, boxes_W_[b]) > result.distance) continue;
       const Isometry3d T_SL = bodies_[b].T_WS.inverse() * link.T_WL;
-      double d = detail::probe_distance(*link.shape, index_->body(b), *bodies_[b].shape, T_SL, 0.0, result.distance, s);
-      d = detail::probe_distance(*bodies_[b].shape, *link.index, *link.shape, T_SL.inverse(), 0.0, d, s);
+      double d = detail::probe_distance(*link.shape, index_->body(b), *bodies_[b].shape, T_SL, 0.0, result.distance);
+      d = detail::probe_distance(*bodies_[b].shape, *link.index, *link.shape, T_SL.inverse(), 0.0, d);
       if (d < result.distance) {
         result.distance = d;
         result.link = static_cast<int>(l);
@@ -330,7 +322,7 @@ Sweep CollisionWorld::first_contact(const MovingBody& body, const Isometry3d& T0
   for (int step = 0; step < kMaxAdvancementSteps; ++step) {
     place_indexed_links(body, interpolate(T0, dp, rotation, t), *index_, s);
     const double cap = speed * (1.0 - t) + stop;
-    const double d = probes_clearance(s.links, bodies_, *index_, boxes_W_, r, cap, s);
+    const double d = probes_clearance(s.links, bodies_, *index_, boxes_W_, r, cap);
     if (d >= cap) return result;  // the rest of the motion cannot close the gap
     if (d < stop) {
       result.hit = true;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "motion/triangle_distance.hpp"
+#include "motion/world_detail.hpp"
+
 namespace asmplan::motion::detail {
 
 namespace {
@@ -79,6 +82,35 @@ void TriangleIndex::near(const Eigen::AlignedBox3d& box, double limit, std::vect
     stack[top++] = node.right;
     stack[top++] = self + 1;
   }
+}
+
+double TriangleIndex::segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double best) const {
+  if (nodes_.empty()) return best;
+  Eigen::AlignedBox3d segment(p0);
+  segment.extend(p1);
+  std::array<int, 64> stack{};
+  std::size_t top = 0;
+  stack[top++] = 0;
+  while (top > 0 && best > 0.0) {
+    const Node& node = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (box_distance(segment, node.box) >= best) continue;
+    if (node.right < 0) {
+      for (int i = node.begin; i < node.end && best > 0.0; ++i) {
+        const IndexedTriangle& t = triangles_[static_cast<std::size_t>(i)];
+        if (box_distance(segment, t.box) >= best) continue;
+        best = std::min(best, closest_segment_triangle(p0, p1, t.corners[0], t.corners[1], t.corners[2]).distance);
+      }
+      continue;
+    }
+    const int first = static_cast<int>(&node - nodes_.data()) + 1;
+    const int second = node.right;
+    // The nearer child is popped first: it is likelier to lower best and prune the other.
+    const bool swap = box_distance(segment, nodes_[static_cast<std::size_t>(second)].box) <
+                      box_distance(segment, nodes_[static_cast<std::size_t>(first)].box);
+    stack[top++] = swap ? first : second;
+    stack[top++] = swap ? second : first;
+  }
+  return std::max(best, 0.0);
 }
 
 WorldIndex::WorldIndex(const std::vector<StaticBody>& bodies) {

@@ -33,6 +33,11 @@ class TriangleIndex {
    *  ones included: a superset of the triangles within `limit` of anything in `box`. */
   void near(const Eigen::AlignedBox3d& box, double limit, std::vector<const IndexedTriangle*>& out) const;
 
+  /** min(best, the exact distance from segment [p0, p1] to the triangles), by closest_segment_triangle:
+   *  depth first, the nearer child first, skipping nodes and triangles whose box is at least
+   *  `best` from the segment's (they cannot lower it), so the value is that of the full minimum. */
+  [[nodiscard]] double segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double best) const;
+
  private:
   struct Node {
     Eigen::AlignedBox3d box;

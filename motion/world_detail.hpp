@@ -3,6 +3,7 @@
 /// and translation sweeps; proximity.cpp: distances, contacts, rigid sweeps). Not a public header.
 #include <Eigen/Geometry>
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "geometry/ray_scene.hpp"
@@ -21,8 +22,13 @@ constexpr double kSweepDepth = 0.25;
 Eigen::AlignedBox3d transform_box(const Eigen::AlignedBox3d& box, const Eigen::Isometry3d& T_GF);
 /// `box` grown by `margin` on every side.
 Eigen::AlignedBox3d grown(const Eigen::AlignedBox3d& box, double margin);
-/// Distance between two boxes (0 when they overlap).
-double box_distance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b);
+/// Distance between two boxes (0 when they overlap); inline: the inner loops of the distance
+/// queries test one per triangle pair.
+inline double box_distance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  if (a.isEmpty() || b.isEmpty()) return std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d gap = (b.min() - a.max()).cwiseMax(a.min() - b.max()).cwiseMax(0.0);
+  return gap.norm();
+}
 
 /// A skeleton vertex's probe at depth r, mapped by T.
 inline Eigen::Vector3d probe(const Shape::SkeletonVertex& v, double r, const Eigen::Isometry3d& T) {
@@ -78,6 +84,6 @@ bool probes_meet(const PlacedLink& link, const StaticBody& body, double r, Scrat
  *  surface of `into` (its triangles in `into_index`); T_IF maps from's frame into into's. Exact
  *  (segment-triangle in double). */
 double probe_distance(const Shape& from, const TriangleIndex& into_index, const Shape& into,
-                      const Eigen::Isometry3d& T_IF, double r, double cap, Scratch& s);
+                      const Eigen::Isometry3d& T_IF, double r, double cap);
 
 }  // namespace asmplan::motion::detail
