@@ -40,11 +40,6 @@ AlignedBox3d triangle_box(const Vector3d& a, const Vector3d& b, const Vector3d& 
   return box;
 }
 
-std::array<Vector3d, 3> corners(const geometry::Mesh& mesh, int t, const Isometry3d& T) {
-  const auto s = static_cast<std::size_t>(t);
-  return {T * mesh.corner(s, 0), T * mesh.corner(s, 1), T * mesh.corner(s, 2)};
-}
-
 Isometry3d interpolate(const Isometry3d& T0, const Vector3d& dp, const Eigen::AngleAxisd& rotation, double s) {
   Isometry3d T = T0;
   T.linear() = T0.linear() * Eigen::AngleAxisd(s * rotation.angle(), rotation.axis()).toRotationMatrix();
@@ -106,18 +101,21 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, const 
   const Shape& moving = *link.shape;
   const Shape& fixed = *body.shape;
   const Isometry3d T_SL = body.T_WS.inverse() * link.T_WL;
-  const auto& order = moving.triangle_order();
+  const auto& triangles = link.index->triangles();
   s.pending.clear();
-  for (const Shape::Cluster& c : moving.triangle_clusters()) {
-    const AlignedBox3d box = detail::transform_box(c.box, T_SL);
+  // Per leaf of the link's hierarchy (a few triangles), the static triangles near its box.
+  for (const detail::TriangleIndex::Leaf& leaf : link.index->leaves()) {
+    const AlignedBox3d box = detail::transform_box(leaf.box, T_SL);
     if (detail::box_distance(box, fixed.bounds()) > eps) continue;
     near_triangles_in(index, box, eps, s);
-    for (int i = c.begin; i < c.end && !s.near_triangles.empty(); ++i) {
-      const int t = order[static_cast<std::size_t>(i)];
-      const auto a = corners(moving.mesh(), t, T_SL);
+    for (int i = leaf.begin; i < leaf.end && !s.near_triangles.empty(); ++i) {
+      const detail::IndexedTriangle& m = triangles[static_cast<std::size_t>(i)];
+      if (m.normal.isZero()) continue;
+      const int t = m.triangle;
+      const std::array<Vector3d, 3> a = {T_SL * m.corners[0], T_SL * m.corners[1], T_SL * m.corners[2]};
       const AlignedBox3d a_box = triangle_box(a[0], a[1], a[2]);
       const AlignedBox3d a_grown = detail::grown(a_box, eps);
-      const Vector3d n_moving = T_SL.linear() * moving.normal(t);
+      const Vector3d n_moving = T_SL.linear() * m.normal;
       for (const detail::IndexedTriangle* near : s.near_triangles) {
         const int q = near->triangle;
         const Vector3d& n_fixed = near->normal;
@@ -131,8 +129,7 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, const 
         pending.moving_triangle = t;
         pending.fixed_triangle = q;
         pending.a = a;
-        pending.f = f;
-        pending.n_fixed = n_fixed;
+        pending.f = near;
         pending.facing = n_moving.dot(n_fixed);
         pending.bound = std::max(gap, detail::box_distance(a_box, near->box)) - kBoundMargin;
         s.pending.push_back(pending);
@@ -143,12 +140,13 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, const 
 
 /// The exact distance of a pending pair, as a contact candidate when within eps.
 bool within(const detail::PendingPair& p, const StaticBody& body, double eps, ContactCandidate& out) {
-  const ClosestPair closest = closest_triangle_triangle(p.a[0], p.a[1], p.a[2], p.f[0], p.f[1], p.f[2], eps);
+  const auto& f = p.f->corners;
+  const ClosestPair closest = closest_triangle_triangle(p.a[0], p.a[1], p.a[2], f[0], f[1], f[2], eps);
   if (closest.distance > eps) return false;
   out.pair.moving = p.moving;
   out.pair.fixed = p.fixed;
   out.pair.point = body.T_WS * closest.on_second;
-  out.pair.normal = body.T_WS.linear() * p.n_fixed;
+  out.pair.normal = body.T_WS.linear() * p.f->normal;
   out.pair.distance = closest.distance;
   out.facing = p.facing;
   out.moving_triangle = p.moving_triangle;
@@ -271,7 +269,7 @@ Clearance CollisionWorld::clearance(const MovingBody& body, const Isometry3d& T_
 void CollisionWorld::contacts(const MovingBody& body, const Isometry3d& T_WB, std::vector<ContactPair>& out) const {
   out.clear();
   Scratch& s = detail::scratch();
-  detail::place_links(body, T_WB, s.links);
+  place_indexed_links(body, T_WB, *index_, s);
   for (std::size_t l = 0; l < s.links.size(); ++l) {
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       if (detail::box_distance(s.links[l].box_W, boxes_W_[b]) > eps_c_) continue;

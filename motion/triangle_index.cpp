@@ -46,7 +46,10 @@ int TriangleIndex::build(int begin, int end) {
   nodes_[static_cast<std::size_t>(index)].box = box;
   nodes_[static_cast<std::size_t>(index)].begin = begin;
   nodes_[static_cast<std::size_t>(index)].end = end;
-  if (end - begin <= kLeafSize) return index;
+  if (end - begin <= kLeafSize) {
+    leaves_.push_back({box, begin, end});
+    return index;
+  }
   Eigen::Index axis = 0;
   centres.sizes().maxCoeff(&axis);
   const int middle = begin + (end - begin) / 2;

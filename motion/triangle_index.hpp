@@ -38,6 +38,14 @@ class TriangleIndex {
    *  `best` from the segment's (they cannot lower it), so the value is that of the full minimum. */
   [[nodiscard]] double segment_distance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double best) const;
 
+ /// A leaf of the hierarchy: at most a few triangles, triangles()[begin, end), and their box.
+  struct Leaf {
+    Eigen::AlignedBox3d box;
+    int begin = 0, end = 0;
+  };
+  [[nodiscard]] const std::vector<Leaf>& leaves() const { return leaves_; }
+  [[nodiscard]] const std::vector<IndexedTriangle>& triangles() const { return triangles_; }
+
  private:
   struct Node {
     Eigen::AlignedBox3d box;
@@ -48,6 +56,7 @@ class TriangleIndex {
 
   std::vector<IndexedTriangle> triangles_;
   std::vector<Node> nodes_;
+  std::vector<Leaf> leaves_;
 };
 
 /// The indices of a world's static bodies (by body) and, built on first use, of the moving

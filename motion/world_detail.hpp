@@ -55,8 +55,8 @@ struct ContactCandidate {
 struct PendingPair {
   Feature moving, fixed;
   int moving_triangle = -1, fixed_triangle = -1;
-  std::array<Eigen::Vector3d, 3> a, f;  ///< the moving and the static triangle's corners
-  Eigen::Vector3d n_fixed = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, 3> a;  ///< the moving triangle's corners
+  const IndexedTriangle* f = nullptr;  ///< the static triangle
   double facing = 0.0;  ///< dot product of the two normals
   double bound = 0.0;   ///< a lower bound of the exact distance, mm
 };
