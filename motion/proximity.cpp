@@ -126,9 +126,7 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, const 
         detail::PendingPair pending;
         pending.moving = {l, moving.surface(t)};
         pending.fixed = {b, fixed.surface(q)};
-        pending.moving_triangle = t;
-        pending.fixed_triangle = q;
-        pending.a = a;
+        pending.m = &m;
         pending.f = near;
         pending.facing = n_moving.dot(n_fixed);
         pending.bound = std::max(gap, detail::box_distance(a_box, near->box)) - kBoundMargin;
@@ -139,9 +137,11 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, const 
 }
 
 /// The exact distance of a pending pair, as a contact candidate when within eps.
-bool within(const detail::PendingPair& p, const StaticBody& body, double eps, ContactCandidate& out) {
+bool within(const detail::PendingPair& p, const Isometry3d& T_SL, const StaticBody& body, double eps,
+            ContactCandidate& out) {
   const auto& f = p.f->corners;
-  const ClosestPair closest = closest_triangle_triangle(p.a[0], p.a[1], p.a[2], f[0], f[1], f[2], eps);
+  const auto& m = p.m->corners;  // mapped into S as pending_pairs mapped them
+  const ClosestPair closest = closest_triangle_triangle(T_SL * m[0], T_SL * m[1], T_SL * m[2], f[0], f[1], f[2], eps);
   if (closest.distance > eps) return false;
   out.pair.moving = p.moving;
   out.pair.fixed = p.fixed;
@@ -149,8 +149,8 @@ bool within(const detail::PendingPair& p, const StaticBody& body, double eps, Co
   out.pair.normal = body.T_WS.linear() * p.f->normal;
   out.pair.distance = closest.distance;
   out.facing = p.facing;
-  out.moving_triangle = p.moving_triangle;
-  out.fixed_triangle = p.fixed_triangle;
+  out.moving_triangle = p.m->triangle;
+  out.fixed_triangle = p.f->triangle;
   return true;
 }
 
@@ -165,7 +165,8 @@ bool closer(const ContactCandidate& x, const ContactCandidate& y) {
  *  opposed pairs within eps. Exact distances are computed in increasing order of the pending
  *  pairs' lower bounds, and only while a bound can still beat or tie the best found, so the
  *  result is the one of computing every pair's distance (no other pair can change the rule's). */
-void pair_candidates(const StaticBody& body, double eps, Scratch& s) {
+void pair_candidates(const PlacedLink& link, const StaticBody& body, double eps, Scratch& s) {
+  const Isometry3d T_SL = body.T_WS.inverse() * link.T_WL;
   const auto split = std::partition(s.pending.begin(), s.pending.end(),
                                     [](const detail::PendingPair& p) { return p.facing <= -kFacingCos; });
   std::sort(s.pending.begin(), split, [](const detail::PendingPair& x, const detail::PendingPair& y) {
@@ -180,7 +181,7 @@ void pair_candidates(const StaticBody& body, double eps, Scratch& s) {
     bool found = false;
     ContactCandidate best;
     for (auto p = group; p != end && !(found && p->bound > best.pair.distance); ++p) {
-      if (!within(*p, body, eps, candidate)) continue;
+      if (!within(*p, T_SL, body, eps, candidate)) continue;
       if (!found || closer(candidate, best)) best = candidate;
       found = true;
     }
@@ -194,7 +195,7 @@ void pair_candidates(const StaticBody& body, double eps, Scratch& s) {
             [](const detail::PendingPair& x, const detail::PendingPair& y) { return x.facing < y.facing; });
   for (auto p = split; p != s.pending.end(); ++p) {
     if (!s.candidates.empty() && p->facing > s.candidates.front().facing) break;
-    if (within(*p, body, eps, candidate)) s.candidates.push_back(candidate);
+    if (within(*p, T_SL, body, eps, candidate)) s.candidates.push_back(candidate);
   }
 }
 
@@ -275,7 +276,7 @@ void CollisionWorld::contacts(const MovingBody& body, const Isometry3d& T_WB, st
       if (detail::box_distance(s.links[l].box_W, boxes_W_[b]) > eps_c_) continue;
       s.candidates.clear();
       pending_pairs(s.links[l], static_cast<int>(l), bodies_[b], index_->body(b), static_cast<int>(b), eps_c_, s);
-      pair_candidates(bodies_[b], eps_c_, s);
+      pair_candidates(s.links[l], bodies_[b], eps_c_, s);
       reduce_candidates(s.candidates, out);
     }
   }

@@ -54,8 +54,7 @@ struct ContactCandidate {
 /// frame S, before its exact distance (proximity.cpp).
 struct PendingPair {
   Feature moving, fixed;
-  int moving_triangle = -1, fixed_triangle = -1;
-  std::array<Eigen::Vector3d, 3> a;  ///< the moving triangle's corners
+  const IndexedTriangle* m = nullptr;  ///< the moving triangle (its link's frame)
   const IndexedTriangle* f = nullptr;  ///< the static triangle
   double facing = 0.0;  ///< dot product of the two normals
   double bound = 0.0;   ///< a lower bound of the exact distance, mm
