@@ -40,11 +40,6 @@ AlignedBox3d triangle_box(const Vector3d& a, const Vector3d& b, const Vector3d& 
   return box;
 }
 
-std::array<Vector3d, 3> corners(const geometry::Mesh& mesh, int t, const Isometry3d& T) {
-  const auto s = static_cast<std::size_t>(t);
-  return {T * mesh.corner(s, 0), T * mesh.corner(s, 1), T * mesh.corner(s, 2)};
-}
-
 Isometry3d interpolate(const Isometry3d& T0, const Vector3d& dp, const Eigen::AngleAxisd& rotation, double s) {
   Isometry3d T = T0;
   T.linear() = T0.linear() * Eigen::AngleAxisd(s * rotation.angle(), rotation.axis()).toRotationMatrix();
@@ -60,16 +55,16 @@ void place_indexed_links(const MovingBody& body, const Isometry3d& T_WB, const d
 
 /// The smallest distance of the probes at depth r between the body at T_WB and the scene, capped.
 double probes_clearance(const std::vector<PlacedLink>& links, const std::vector<StaticBody>& bodies,
-                        const detail::WorldIndex& index, const std::vector<AlignedBox3d>& boxes, double r, double cap,
-                        Scratch& s) {
+                        const detail::WorldIndex& index, const std::vector<AlignedBox3d>& boxes, double r,
+                        double cap) {
   double best = cap;
   const double reach = r * Shape::kMaxOffsetScale;
   for (const PlacedLink& link : links) {
     for (std::size_t b = 0; b < bodies.size() && best > 0.0; ++b) {
       if (detail::box_distance(detail::grown(link.box_W, reach), boxes[b]) >= best) continue;
       const Isometry3d T_SL = bodies[b].T_WS.inverse() * link.T_WL;
-      best = detail::probe_distance(*link.shape, index.body(b), *bodies[b].shape, T_SL, r, best, s);
-      best = detail::probe_distance(*bodies[b].shape, *link.index, *link.shape, T_SL.inverse(), r, best, s);
+      best = detail::probe_distance(*link.shape, index.body(b), *bodies[b].shape, T_SL, r, best);
+      best = detail::probe_distance(*bodies[b].shape, *link.index, *link.shape, T_SL.inverse(), r, best);
     }
   }
   return best;
@@ -106,18 +101,21 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, const 
   const Shape& moving = *link.shape;
   const Shape& fixed = *body.shape;
   const Isometry3d T_SL = body.T_WS.inverse() * link.T_WL;
-  const auto& order = moving.triangle_order();
+  const auto& triangles = link.index->triangles();
   s.pending.clear();
-  for (const Shape::Cluster& c : moving.triangle_clusters()) {
-    const AlignedBox3d box = detail::transform_box(c.box, T_SL);
+  // Per leaf of the link's hierarchy (a few triangles), the static triangles near its box.
+  for (const detail::TriangleIndex::Leaf& leaf : link.index->leaves()) {
+    const AlignedBox3d box = detail::transform_box(leaf.box, T_SL);
     if (detail::box_distance(box, fixed.bounds()) > eps) continue;
     near_triangles_in(index, box, eps, s);
-    for (int i = c.begin; i < c.end && !s.near_triangles.empty(); ++i) {
-      const int t = order[static_cast<std::size_t>(i)];
-      const auto a = corners(moving.mesh(), t, T_SL);
+    for (int i = leaf.begin; i < leaf.end && !s.near_triangles.empty(); ++i) {
+      const detail::IndexedTriangle& m = triangles[static_cast<std::size_t>(i)];
+      if (m.normal.isZero()) continue;
+      const int t = m.triangle;
+      const std::array<Vector3d, 3> a = {T_SL * m.corners[0], T_SL * m.corners[1], T_SL * m.corners[2]};
       const AlignedBox3d a_box = triangle_box(a[0], a[1], a[2]);
       const AlignedBox3d a_grown = detail::grown(a_box, eps);
-      const Vector3d n_moving = T_SL.linear() * moving.normal(t);
+      const Vector3d n_moving = T_SL.linear() * m.normal;
       for (const detail::IndexedTriangle* near : s.near_triangles) {
         const int q = near->triangle;
         const Vector3d& n_fixed = near->normal;
@@ -128,11 +126,8 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, const 
         detail::PendingPair pending;
         pending.moving = {l, moving.surface(t)};
         pending.fixed = {b, fixed.surface(q)};
-        pending.moving_triangle = t;
-        pending.fixed_triangle = q;
-        pending.a = a;
-        pending.f = f;
-        pending.n_fixed = n_fixed;
+        pending.m = &m;
+        pending.f = near;
         pending.facing = n_moving.dot(n_fixed);
         pending.bound = std::max(gap, detail::box_distance(a_box, near->box)) - kBoundMargin;
         s.pending.push_back(pending);
@@ -142,17 +137,20 @@ void pending_pairs(const PlacedLink& link, int l, const StaticBody& body, const 
 }
 
 /// The exact distance of a pending pair, as a contact candidate when within eps.
-bool within(const detail::PendingPair& p, const StaticBody& body, double eps, ContactCandidate& out) {
-  const ClosestPair closest = closest_triangle_triangle(p.a[0], p.a[1], p.a[2], p.f[0], p.f[1], p.f[2], eps);
+bool within(const detail::PendingPair& p, const Isometry3d& T_SL, const StaticBody& body, double eps,
+            ContactCandidate& out) {
+  const auto& f = p.f->corners;
+  const auto& m = p.m->corners;  // mapped into S as pending_pairs mapped them
+  const ClosestPair closest = closest_triangle_triangle(T_SL * m[0], T_SL * m[1], T_SL * m[2], f[0], f[1], f[2], eps);
   if (closest.distance > eps) return false;
   out.pair.moving = p.moving;
   out.pair.fixed = p.fixed;
   out.pair.point = body.T_WS * closest.on_second;
-  out.pair.normal = body.T_WS.linear() * p.n_fixed;
+  out.pair.normal = body.T_WS.linear() * p.f->normal;
   out.pair.distance = closest.distance;
   out.facing = p.facing;
-  out.moving_triangle = p.moving_triangle;
-  out.fixed_triangle = p.fixed_triangle;
+  out.moving_triangle = p.m->triangle;
+  out.fixed_triangle = p.f->triangle;
   return true;
 }
 
@@ -167,7 +165,8 @@ bool closer(const ContactCandidate& x, const ContactCandidate& y) {
  *  opposed pairs within eps. Exact distances are computed in increasing order of the pending
  *  pairs' lower bounds, and only while a bound can still beat or tie the best found, so the
  *  result is the one of computing every pair's distance (no other pair can change the rule's). */
-void pair_candidates(const StaticBody& body, double eps, Scratch& s) {
+void pair_candidates(const PlacedLink& link, const StaticBody& body, double eps, Scratch& s) {
+  const Isometry3d T_SL = body.T_WS.inverse() * link.T_WL;
   const auto split = std::partition(s.pending.begin(), s.pending.end(),
                                     [](const detail::PendingPair& p) { return p.facing <= -kFacingCos; });
   std::sort(s.pending.begin(), split, [](const detail::PendingPair& x, const detail::PendingPair& y) {
@@ -182,7 +181,7 @@ void pair_candidates(const StaticBody& body, double eps, Scratch& s) {
     bool found = false;
     ContactCandidate best;
     for (auto p = group; p != end && !(found && p->bound > best.pair.distance); ++p) {
-      if (!within(*p, body, eps, candidate)) continue;
+      if (!within(*p, T_SL, body, eps, candidate)) continue;
       if (!found || closer(candidate, best)) best = candidate;
       found = true;
     }
@@ -196,7 +195,7 @@ void pair_candidates(const StaticBody& body, double eps, Scratch& s) {
             [](const detail::PendingPair& x, const detail::PendingPair& y) { return x.facing < y.facing; });
   for (auto p = split; p != s.pending.end(); ++p) {
     if (!s.candidates.empty() && p->facing > s.candidates.front().facing) break;
-    if (within(*p, body, eps, candidate)) s.candidates.push_back(candidate);
+    if (within(*p, T_SL, body, eps, candidate)) s.candidates.push_back(candidate);
   }
 }
 
@@ -226,7 +225,7 @@ void reduce_candidates(std::vector<ContactCandidate>& candidates, std::vector<Co
 }  // namespace
 
 double detail::probe_distance(const Shape& from, const TriangleIndex& into_index, const Shape& into,
-                              const Isometry3d& T_IF, double r, double cap, Scratch& s) {
+                              const Isometry3d& T_IF, double r, double cap) {
   double best = cap;
   const double reach = r * Shape::kMaxOffsetScale;
   const auto& vertices = from.skeleton_vertices();
@@ -234,19 +233,11 @@ double detail::probe_distance(const Shape& from, const TriangleIndex& into_index
   for (const Shape::Cluster& c : from.edge_clusters()) {
     const AlignedBox3d box = transform_box(grown(c.box, reach), T_IF);
     if (box_distance(box, into.bounds()) >= best) continue;
-    near_triangles_in(into_index, box, best, s);
-    for (int e = c.begin; e < c.end && !s.near_triangles.empty(); ++e) {
+    for (int e = c.begin; e < c.end; ++e) {
       const Shape::SkeletonEdge& edge = edges[static_cast<std::size_t>(e)];
-      const Vector3d p0 = probe(vertices[static_cast<std::size_t>(edge.a)], r, T_IF);
-      const Vector3d p1 = probe(vertices[static_cast<std::size_t>(edge.b)], r, T_IF);
-      AlignedBox3d segment_box(p0);
-      segment_box.extend(p1);
-      for (const IndexedTriangle* near : s.near_triangles) {
-        const auto& q = near->corners;
-        if (box_distance(segment_box, near->box) >= best) continue;
-        best = std::min(best, closest_segment_triangle(p0, p1, q[0], q[1], q[2]).distance);
-        if (best <= 0.0) return 0.0;
-      }
+      best = into_index.segment_distance(probe(vertices[static_cast<std::size_t>(edge.a)], r, T_IF),
+                                         probe(vertices[static_cast<std::size_t>(edge.b)], r, T_IF), best);
+      if (best <= 0.0) return 0.0;
     }
   }
   return best;
@@ -264,8 +255,8 @@ Clearance CollisionWorld::clearance(const MovingBody& body, const Isometry3d& T_
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       if (detail::box_distance(link.box_W, boxes_W_[b]) > result.distance) continue;
       const Isometry3d T_SL = bodies_[b].T_WS.inverse() * link.T_WL;
-      double d = detail::probe_distance(*link.shape, index_->body(b), *bodies_[b].shape, T_SL, 0.0, result.distance, s);
-      d = detail::probe_distance(*bodies_[b].shape, *link.index, *link.shape, T_SL.inverse(), 0.0, d, s);
+      double d = detail::probe_distance(*link.shape, index_->body(b), *bodies_[b].shape, T_SL, 0.0, result.distance);
+      d = detail::probe_distance(*bodies_[b].shape, *link.index, *link.shape, T_SL.inverse(), 0.0, d);
       if (d < result.distance) {
         result.distance = d;
         result.link = static_cast<int>(l);
@@ -279,13 +270,13 @@ Clearance CollisionWorld::clearance(const MovingBody& body, const Isometry3d& T_
 void CollisionWorld::contacts(const MovingBody& body, const Isometry3d& T_WB, std::vector<ContactPair>& out) const {
   out.clear();
   Scratch& s = detail::scratch();
-  detail::place_links(body, T_WB, s.links);
+  place_indexed_links(body, T_WB, *index_, s);
   for (std::size_t l = 0; l < s.links.size(); ++l) {
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       if (detail::box_distance(s.links[l].box_W, boxes_W_[b]) > eps_c_) continue;
       s.candidates.clear();
       pending_pairs(s.links[l], static_cast<int>(l), bodies_[b], index_->body(b), static_cast<int>(b), eps_c_, s);
-      pair_candidates(bodies_[b], eps_c_, s);
+      pair_candidates(s.links[l], bodies_[b], eps_c_, s);
       reduce_candidates(s.candidates, out);
     }
   }
@@ -330,7 +321,7 @@ Sweep CollisionWorld::first_contact(const MovingBody& body, const Isometry3d& T0
   for (int step = 0; step < kMaxAdvancementSteps; ++step) {
     place_indexed_links(body, interpolate(T0, dp, rotation, t), *index_, s);
     const double cap = speed * (1.0 - t) + stop;
-    const double d = probes_clearance(s.links, bodies_, *index_, boxes_W_, r, cap, s);
+    const double d = probes_clearance(s.links, bodies_, *index_, boxes_W_, r, cap);
     if (d >= cap) return result;  // the rest of the motion cannot close the gap
     if (d < stop) {
       result.hit = true;
