@@ -50,6 +50,16 @@ class MpiRuns : public asmplan::cli_testing::CliHarness {
       EXPECT_EQ(slurp(work(other[i])), slurp(work(reference[i]))) << other[i] << " differs from " << reference[i];
     }
   }
+  /// `command -o one.json` alone on 1 thread, on 2 ranks of 1 thread (two.json) and on 3 ranks of
+  /// 2 threads (three.json): the three files are equal.
+  void expect_same_on_one_two_and_three_ranks(const std::string& command) const {
+    ASSERT_EQ(alone(command + " --threads 1 -o one.json").exit_code, 0);
+    const Result two = ranks(2, command + " --threads 1 -o two.json");
+    ASSERT_EQ(two.exit_code, 0) << two.err;
+    const Result three = ranks(3, command + " --threads 2 -o three.json");
+    ASSERT_EQ(three.exit_code, 0) << three.err;
+    expect_same({"one.json", "one.json"}, {"two.json", "three.json"});
+  }
 };
 
 TEST_F(MpiRuns, SequenceOutputsEqualTheOneProcessRun) {
@@ -87,24 +97,13 @@ TEST_F(MpiRuns, MotionSectionEqualsTheOneProcessRun) {
   ASSERT_EQ(alone(tool("asm-relations") + " " + chainsaw() + " -o relations.json").exit_code, 0);
   const std::string common = tool("asm-motion") + " data " + chainsaw() +
                              " --relations relations.json --planner rrtconnect --max-context 1 --placements 1 --iterations 60 --time-limit 60";
-  ASSERT_EQ(alone(common + " --threads 1 -o one.json").exit_code, 0);
-  const Result two = ranks(2, common + " --threads 1 -o two.json");
-  ASSERT_EQ(two.exit_code, 0) << two.err;
-  const Result three = ranks(3, common + " --threads 2 -o three.json");
-  ASSERT_EQ(three.exit_code, 0) << three.err;
-  expect_same({"one.json", "one.json"}, {"two.json", "three.json"});
+  expect_same_on_one_two_and_three_ranks(common);
   EXPECT_NE(slurp(work("one.json")).find("\"motion\""), std::string::npos);
 }
 
 TEST_F(MpiRuns, GraspsEqualTheOneProcessRun) {
   // product_grasps' candidates (per part) and checks (per part and context) are distribute jobs.
-  const std::string common = tool("asm-motion") + " grasps " + chainsaw() + " --placements 2";
-  ASSERT_EQ(alone(common + " --threads 1 -o one.json").exit_code, 0);
-  const Result two = ranks(2, common + " --threads 1 -o two.json");
-  ASSERT_EQ(two.exit_code, 0) << two.err;
-  const Result three = ranks(3, common + " --threads 2 -o three.json");
-  ASSERT_EQ(three.exit_code, 0) << three.err;
-  expect_same({"one.json", "one.json"}, {"two.json", "three.json"});
+  expect_same_on_one_two_and_three_ranks(tool("asm-motion") + " grasps " + chainsaw() + " --placements 2");
   EXPECT_NE(slurp(work("one.json")).find("assembled/1"), std::string::npos);
 }
 
