@@ -23,6 +23,9 @@ asmplan_module_tests(sequencing asmplan_sequencing asmplan_relations_model TBB::
 asmplan_module_tests(sequencing/moea asmplan_moea)
 # apps tests also link the report library: its renderer, plots and page are tested in-process.
 asmplan_module_tests(apps asmplan_cli asmplan_report TBB::tbb)
+if(TARGET asmplan_cli_product)
+  target_link_libraries(apps_tests PRIVATE asmplan_cli_product)  # inputs_test: what rank 0 broadcasts
+endif()
 if(TARGET asmplan_motion)
   # asmplan_sequencing: the Algorithm 2 oracle test runs the optimiser on a computed motion section.
   asmplan_module_tests(motion asmplan_motion asmplan_sequencing asmplan_relations asmplan_geometry asmplan_datasets

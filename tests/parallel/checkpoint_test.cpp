@@ -1,10 +1,12 @@
 // parallel/checkpoint: records survive reopening, a torn or corrupt tail is dropped (and not
 // glued to the next record), another run's file is refused; parallel::distribute runs each job
-// once, skips known ones and returns results in index order whatever the hand-out order.
+// once, skips known ones and returns results in index order whatever the hand-out order;
+// from_root gives one process its bytes and errors; fixed-size matrices round-trip bit for bit.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cstring>
 #include <filesystem>
@@ -162,6 +164,39 @@ TEST(Bytes, DoublesRoundTripBitForBit) {
   EXPECT_EQ(r.ints<int>(), (std::vector<int>{-3, 0, 2147483647}));
   EXPECT_TRUE(r.done());
   EXPECT_THROW(r.u64(), std::runtime_error);
+}
+
+TEST(Bytes, FixedSizeMatricesRoundTripInStorageOrder) {
+  asmplan::parallel::ByteWriter w;
+  const std::array<double, 4> m = {1.5, -0.0, 1e-310, 3.0 / 7.0};
+  w.dense(m);
+  const std::string bytes = std::move(w).bytes();
+  ASSERT_EQ(bytes.size(), 32U);  // no length: the reader knows the size
+  asmplan::parallel::ByteReader first(bytes);
+  EXPECT_EQ(first.f64(), 1.5);  // entry 0 first
+  asmplan::parallel::ByteReader r(bytes);
+  std::array<double, 4> back{};
+  r.dense(back);
+  EXPECT_EQ(std::memcmp(back.data(), m.data(), sizeof m), 0);
+  EXPECT_TRUE(r.done());
+}
+
+TEST(FromRoot, OneProcessGetsTheBytesAndTheInputError) {
+  int reads = 0;
+  EXPECT_EQ(asmplan::parallel::from_root([&] {
+              ++reads;
+              return std::string("loaded\0bytes", 12);
+            }),
+            std::string("loaded\0bytes", 12));
+  EXPECT_EQ(reads, 1);
+  try {
+    (void)asmplan::parallel::from_root([]() -> std::string { throw asmplan::InputError("cell.json: no such file"); });
+    FAIL() << "no InputError";
+  } catch (const asmplan::InputError& e) {
+    EXPECT_STREQ(e.what(), "cell.json: no such file");
+  }
+  asmplan::parallel::on_root([&] { ++reads; });
+  EXPECT_EQ(reads, 2);
 }
 
 }  // namespace
