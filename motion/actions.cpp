@@ -121,22 +121,21 @@ ContactNormals contact_normals(const ActionContext& c, const Isometry3d& T) {
   return n;
 }
 
-/// The direction a pose is pushed back by its touching contacts (the pairs within eps_c / 4 of the
-/// closest, which a sweep stopped at), unit; zero when they push from all around (a shaft held by
-/// its bore: their normals' sum below half their count).
-Vector3d touching_normal(const ActionContext& c, const Isometry3d& T) {
+/// The static normals of a pose's touching contacts (the pairs within eps_c / 4 of the closest,
+/// which a sweep stopped at), deduplicated within 1 degree.
+std::vector<Vector3d> touching_normals(const ActionContext& c, const Isometry3d& T) {
   thread_local std::vector<ContactPair> pairs;
   c.world->contacts(*c.body, T, pairs);
   double closest = std::numeric_limits<double>::infinity();
   for (const ContactPair& pair : pairs) closest = std::min(closest, pair.distance);
-  Vector3d sum = Vector3d::Zero();
-  int count = 0;
+  std::vector<Vector3d> out;
   for (const ContactPair& pair : pairs) {
     if (pair.distance > closest + 0.25 * c.world->eps_c()) continue;
-    sum += pair.normal;
-    ++count;
+    const bool known = std::any_of(out.begin(), out.end(),
+                                   [&](const Vector3d& m) { return m.dot(pair.normal) > std::cos(std::numbers::pi / 180.0); });
+    if (!known) out.push_back(pair.normal);
   }
-  return count > 0 && sum.norm() >= 0.5 * count ? Vector3d(sum.normalized()) : Vector3d::Zero();
+  return out;
 }
 
 /// dp with every component along the contact normals removed (Gram-Schmidt on the normals).
@@ -148,6 +147,30 @@ Vector3d project_onto_contact(Vector3d dp, const std::vector<Vector3d>& normals)
   }
   for (const Vector3d& b : basis) dp -= dp.dot(b) * b;
   return dp;
+}
+
+/// The contact cone's active constraints for a motion r from a pose touching surfaces with
+/// `normals`: greedily, the normal r (projected onto the planes taken so far) most moves into,
+/// until the projection moves into none (at most three: then nothing is left of r). A part
+/// sliding on a plate that meets a countersink's rim (both touching, the rim's normal inclined)
+/// so keeps sliding along the plate where the mean of the two normals would wedge it.
+std::vector<Vector3d> blocking_normals(const std::vector<Vector3d>& normals, const Vector3d& r) {
+  std::vector<Vector3d> active;
+  Vector3d d = r;
+  while (active.size() < 3) {
+    const Vector3d* worst = nullptr;
+    double most = -1e-9 * r.norm();
+    for (const Vector3d& n : normals) {
+      if (n.dot(d) < most) {
+        most = n.dot(d);
+        worst = &n;
+      }
+    }
+    if (worst == nullptr) break;
+    active.push_back(*worst);
+    d = project_onto_contact(r, active);
+  }
+  return active;
 }
 
 bool touches_new_feature(const ContactState& state, const ContactState& start) {
@@ -172,14 +195,57 @@ bool press(const ActionContext& c, const Isometry3d& T, const Vector3d& n, Isome
 /// compliant contact). The robot is impedance-controlled, as CERRT's and the report's are: a
 /// connect or guarded move blocked by a surface inclined to it (a chamfer, a hole's rim, a
 /// countersink) yields to the surface and goes on along it, the rest of the command projected onto
-/// the contact plane (the mean static normal), as a compliant arm pressed down a chamfer slides
-/// into the hole. A push inside the friction cone sticks (mu = 0.5 as in SPEC 5.2: the normal
+/// the cone of the touching surfaces it moves into (yield_along), as a compliant arm pressed down a
+/// chamfer slides into the hole. A push inside the friction cone sticks (mu = 0.5 as in SPEC 5.2: the normal
 /// within atan(0.5) = 26.6 degrees of opposing the travel), as does a jam (no progress). The
 /// orientation is kept while yielding. A guarded move so ends at its first contact inside the
 /// friction cone (SPEC 5.5's "until contact").
 constexpr double kHeadOnAngle = 0.4636476090008061;  // atan(0.5)
 constexpr int kYieldSegments = 40;  ///< direct and yielding sweeps per action and particle
 constexpr double kNoProgress = 1e-4;  ///< mm: a sweep shorter than this is a jam
+
+/// How a motion r commanded along u (unit) goes on from touching contacts with `normals`.
+struct Yield {
+  bool stuck = false;     ///< inside the friction cone of a contact, or wedged
+  bool yielding = false;  ///< along the contacts (else the direct way)
+  Vector3d direction = Vector3d::Zero();  ///< the motion to sweep (r when not yielding)
+  Vector3d away = Vector3d::Zero();       ///< unit, off the surfaces yielded to
+};
+
+/// The rest r of the motion projected onto the contact cone of the surfaces it moves into
+/// (blocking_normals); stuck when one of them opposes u within the friction cone. When that
+/// cone leaves nothing (a part wedged on a hole's rim, touching facets all along an arc of it
+/// within the contact tolerance), the resultant of the touching normals decides, as a compliant
+/// wrist pushed against a rim is pushed along the resultant: stuck inside the friction cone or
+/// when they push from all around (their sum below half their count), else r projected onto
+/// the resultant's plane, which moves the part toward the hole's axis.
+Yield yield_along(const std::vector<Vector3d>& normals, const Vector3d& r, const Vector3d& u) {
+  Yield y;
+  y.direction = r;
+  const std::vector<Vector3d> active = blocking_normals(normals, r);
+  if (active.empty()) return y;
+  y.yielding = true;
+  for (const Vector3d& n : active) {
+    if (-n.dot(u) > std::cos(kHeadOnAngle)) {
+      y.stuck = true;
+      return y;
+    }
+    y.away += n;
+  }
+  y.away.normalize();
+  y.direction = project_onto_contact(r, active);
+  if (y.direction.norm() >= kNoProgress) return y;
+  Vector3d sum = Vector3d::Zero();
+  for (const Vector3d& n : normals) sum += n;
+  if (sum.norm() < 0.5 * static_cast<double>(normals.size()) || -sum.normalized().dot(u) > std::cos(kHeadOnAngle)) {
+    y.stuck = true;
+    return y;
+  }
+  y.away = sum.normalized();
+  y.direction = r - r.dot(y.away) * y.away;
+  y.stuck = y.direction.norm() < kNoProgress;
+  return y;
+}
 
 /// Moves T's position toward `target` (orientation kept), yielding to contacts inclined to the
 /// commanded direction u (unit; the friction test is on the command, not on what is left of it
@@ -188,26 +254,41 @@ constexpr double kNoProgress = 1e-4;  ///< mm: a sweep shorter than this is a ja
 /// into the countersink it passes); whether it was stopped (inside the friction cone, jammed, or
 /// out of segments) rather than reaching the target. `yielded` is set when it went along a contact.
 bool comply_toward(const ActionContext& c, Isometry3d& T, const Vector3d& target, const Vector3d& u, bool& yielded) {
+  bool stepped_off = false;
   for (int segment = 0; segment < kYieldSegments; ++segment) {
     const Vector3d r = target - T.translation();
     if (r.norm() < 1e-9) return false;
-    Vector3d d = r;
-    const Vector3d n = touching_normal(c, T);
-    const bool yielding = n.dot(r) < 0.0;
+    const std::vector<Vector3d> normals = touching_normals(c, T);
+    const Yield y = yield_along(normals, r, u);
+    if (y.stuck) return true;
+    const bool yielding = y.yielding;
+    Vector3d d = y.direction;
     if (yielding) {
-      if (-n.dot(u) > std::cos(kHeadOnAngle)) return true;
-      d = r - r.dot(n) * n;
       if (d.norm() > c.slide_step) d *= c.slide_step / d.norm();
-      // Start eps_c / 8 off the surface it yields to (a stop backs off along the travel only, which
+      // Start eps_c / 8 off the surfaces it yields to (a stop backs off along the travel only, which
       // leaves a part that came in at an angle too close to slide along the new surface).
-      const Isometry3d off = translated(T, n * (c.world->eps_c() / 8));
+      const Isometry3d off = translated(T, y.away * (c.world->eps_c() / 8));
       if (!c.world->colliding(*c.body, off)) T = off;
     }
     const Sweep s = c.world->first_contact(*c.body, T, d);
     T = translated(T, d * s.t_stop);
     yielded = yielded || (yielding && d.norm() * s.t_stop > kNoProgress);
     if (!s.hit && !yielding) return false;
-    if (s.hit && d.norm() * s.t_stop < kNoProgress) return true;
+    if (s.hit && d.norm() * s.t_stop < kNoProgress) {
+      // Jammed at once: a wall it only passes along lies within the sweep's probe depth (eps_c / 4;
+      // a peg in a 0.1 mm bore off its axis by more than 0.024 mm). Step eps_c / 8 off the touching
+      // surfaces once, as a compliant wrist centres a shaft in its bore, and try again.
+      if (stepped_off || normals.empty()) return true;
+      Vector3d sum = Vector3d::Zero();
+      for (const Vector3d& n : normals) sum += n;
+      if (sum.norm() < 1e-9) return true;
+      const Isometry3d off = translated(T, sum.normalized() * (c.world->eps_c() / 8));
+      if (c.world->colliding(*c.body, off)) return true;
+      T = off;
+      stepped_off = true;
+      continue;
+    }
+    stepped_off = false;
   }
   return true;
 }
@@ -276,15 +357,21 @@ ParticleEnd connect_particle(const ActionContext& c, const Particle& p, const Di
   T1.linear() = d.dR * p.T_WB.linear();
   const bool hit = move_until_contact(c, p.T_WB, T1, out.T);
   const Vector3d u = d.dp.norm() < 1e-9 ? Vector3d::Zero() : Vector3d(d.dp.normalized());
-  const bool stopped = hit && comply_toward(c, out.T, T1.translation(), u, out.yielded);
-  if (!guarded || stopped) return out;
-  // Guarded: on along the commanded direction past the target until a contact stops it.
+  if (!guarded) {
+    if (hit) comply_toward(c, out.T, T1.translation(), u, out.yielded);
+    return out;
+  }
+  // Guarded: on along the commanded direction past the target until a contact stops it. A
+  // particle that met a contact on the way yields toward that far point, not toward its target
+  // first: a peg that reached its target's depth in a bore would otherwise stop there, its rest of
+  // the command (its own lateral offset) pressed into the bore's wall.
   if (d.dp.norm() < 1e-9) {
     out.status = ActionStatus::no_motion;
     return out;
   }
-  const double length = distance_to_exit(c.workspace, out.T.translation(), u);
-  if (!comply_toward(c, out.T, out.T.translation() + u * length, u, out.yielded)) out.status = ActionStatus::no_contact;
+  const Vector3d from = hit ? T1.translation() : out.T.translation();
+  const Vector3d far = from + u * distance_to_exit(c.workspace, from, u);
+  if (!comply_toward(c, out.T, far, u, out.yielded)) out.status = ActionStatus::no_contact;
   return out;
 }
 

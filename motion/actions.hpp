@@ -66,10 +66,12 @@ struct ActionResult {
  *    and the slide ends at the last pose in contact), or when a new static feature is touched
  *    (the sweep along the step is blocked, or the press finds a new feature).
  * Compliance (this project's decision, issue 9; docs/architecture.md: compliant contact): a
- * connect or guarded particle blocked by a surface inclined to its travel beyond the friction cone
- * (mu 0.5) yields to it (the rest of the translation projected onto the contact plane, at most
- * slide_step at a time, orientation kept) until it reaches its target (connect), meets a surface
- * inside the cone, or jams; a guarded move's "contact" is such a stop. Every particle that ends with a planar face within 5
+ * connect or guarded particle blocked by surfaces inclined to its travel beyond the friction cone
+ * (mu 0.5) yields to them (the rest of the translation projected onto the cone of the touching
+ * surfaces it moves into, at most slide_step at a time, orientation kept) until it reaches its
+ * target (connect), meets a surface inside the cone, or jams; a guarded move's "contact" is such
+ * a stop, and a guarded particle that met a contact yields toward its far point along the command
+ * (past its target), not toward its target first. Every particle that ends with a planar face within 5
  * degrees of lying flat on a planar static face is turned flat about its lowest corner (a
  * compliant wrist pressed onto a face), which is how contact localises orientation.
  * Rejected (status != ok) when a particle penetrates, leaves the workspace, or for connect and

@@ -287,6 +287,21 @@ TEST(Compliance, ConnectYieldsDownTheCountersinkIntoTheBore) {
   EXPECT_LT(tilt(T), 1e-6);
 }
 
+TEST(Compliance, AGuardedMoveIntoTheBoreGoesOnPastItsTargetToTheBottom) {
+  const PegWorld w;
+  const double eps = w.world.eps_c();
+  // 0.3 mm off the axis and tilted 0.8 degrees, commanded straight down to a target 3 mm above
+  // the hole's bottom (and 0.3 mm inside the bore's wall): the countersink centres it, the bore
+  // lays it straight, and the guarded move goes on past the target's depth (what is left of the
+  // command there is its offset, pressed into the wall) until the bottom stops it.
+  const Belief b = point_belief(w.world, w.body, pose({0.3, 0, 14}, Eigen::AngleAxisd(0.8 * std::numbers::pi / 180.0, Vector3d::UnitY()).toRotationMatrix()), 1);
+  const ActionResult r = execute(w.context(), b, {ActionKind::guarded, pose({0.3, 0, 3})}, 1);
+  ASSERT_TRUE(r.ok()) << to_string(r.status);
+  const Isometry3d& T = r.belief.particles[0].T_WB;
+  EXPECT_LE(T.translation().head<2>().norm(), GeneratedPeg::kClearance + eps / 4);  // in the bore
+  EXPECT_NEAR(extreme(w.body, T, 2, 1.0), -GeneratedPeg::kDepth, eps);              // tip on its bottom
+}
+
 TEST(Compliance, AGuardedPushInsideTheFrictionConeSticksOutsideItSlides) {
   const PegWorld w;
   const double eps = w.world.eps_c();
@@ -301,13 +316,18 @@ TEST(Compliance, AGuardedPushInsideTheFrictionConeSticksOutsideItSlides) {
   ASSERT_TRUE(stick.ok()) << to_string(stick.status);
   EXPECT_NEAR(stick.belief.particles[0].T_WB.translation().x(), 12 + 4 * std::tan(20.0 * std::numbers::pi / 180.0), eps);
   EXPECT_NEAR(extreme(w.body, stick.belief.particles[0].T_WB, 2, 1.0), 0.0, eps);
-  // 40 degrees: lands at 12 + 4 tan 40 = 15.4 and slides along the top to the plate's edge (the
-  // tip, radius 3.7, over the rim of radius 20 where the 48-gon's facets are 19.96 out).
-  const ActionResult slid = push(40.0);
+  // 40 degrees: lands at 12 + 4 tan 40 = 15.4 and slides along the top. A connect to the point
+  // 8 mm along that direction (2.1 mm inside the plate) ends above it, at 12 + 8 sin 40 = 17.14,
+  // where what is left of its command points into the plate.
+  const double a = 40.0 * std::numbers::pi / 180.0;
+  const ActionResult slid = execute(w.context(), b, {ActionKind::connect, pose({12 + 8 * std::sin(a), 0, 14 - 8 * std::cos(a)})}, 1);
   ASSERT_TRUE(slid.ok()) << to_string(slid.status);
   const Isometry3d& T = slid.belief.particles[0].T_WB;
-  EXPECT_NEAR(T.translation().x(), GeneratedPeg::kPlateRadius + GeneratedPeg::kPegRadius - GeneratedPeg::kChamferRadial, 0.5);
-  EXPECT_NEAR(extreme(w.body, T, 2, 1.0), 0.0, eps);  // still on the top
+  EXPECT_NEAR(T.translation().x(), 12 + 8 * std::sin(a), eps);
+  EXPECT_NEAR(extreme(w.body, T, 2, 1.0), 0.0, eps);  // on the top
+  // A guarded move that way slides along the top and off the plate's edge (radius 20), where
+  // nothing in this world stops it: no contact inside the workspace (SPEC 5.5).
+  EXPECT_EQ(push(40.0).status, ActionStatus::no_contact);
 }
 
 }  // namespace

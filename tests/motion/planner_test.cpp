@@ -226,13 +226,14 @@ TEST(ConCerrt, SplitsAtTheHoleAndPlansEverySibling) {
 INSTANTIATE_TEST_SUITE_P(Cerrt, BeliefPlanners, ::testing::Values("cerrt", "concerrt"));
 
 // The generated peg of peg_fixture.hpp (0.1 mm clearance, blind countersunk hole) as SPEC 5.8's
-// assembly task, sigma_0 = 0.5 mm and 0.5 deg, N = 20, gamma 0.95: ConCERRT reaches the goal
-// (every particle within 1 mm and 1 deg of the assembled pose and in its contact state) with
-// US < 1 within 40 iterations on 2 of seeds 1-5 (2 and 5; deterministic: iterations, not time).
-// Without compliance (actions.hpp) no belief reaches the bore: a rigid tip stays on the
-// countersink and orientation never aligns. The 20-seed table (65 % in 10 s) and CERRT, which
-// does not solve this task yet: docs/performance.md (planners).
-TEST(ConCerrt, GeneratedPegWithPoint1mmClearance) {
+// assembly task, sigma_0 = 0.5 mm and 0.5 deg, N = 20, gamma 0.95: CERRT and ConCERRT reach the
+// goal (every particle within 1 mm and 1 deg of the assembled pose and in its contact state) with
+// US < 1 within 40 iterations on at least 4 of seeds 1-5 (deterministic: iterations, not time;
+// both miss seed 4, whose 40 iterations land no goal-directed guarded move). Without the
+// compliant actions (actions.hpp) no belief reaches the bore, and before the contact-cone yield
+// and the guarded move past its target CERRT solved no seed (its particles ended in two contact
+// states). The 20-seed table in 10 s: docs/performance.md (planners).
+TEST_P(BeliefPlanners, GeneratedPegWithPoint1mmClearance) {
   const geometry::Assembly assembly = generated_peg_assembly();
   TaskWorld world;
   PlanningProblem problem = assembly_task(assembly, 1, {true, false}, {}, world);
@@ -240,7 +241,7 @@ TEST(ConCerrt, GeneratedPegWithPoint1mmClearance) {
   int solved = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     problem.seed = seed;
-    auto planner = make_planner("concerrt");
+    auto planner = make_planner(GetParam());
     planner->setup(problem);
     const Policy policy = planner->solve(Termination::iterations(40));
     if (!policy.solved) continue;
@@ -258,7 +259,7 @@ TEST(ConCerrt, GeneratedPegWithPoint1mmClearance) {
     EXPECT_GT(s.contact_share, 0.0);
     EXPECT_LT(s.us, 1.0);
   }
-  EXPECT_GE(solved, 2);
+  EXPECT_GE(solved, 4) << GetParam();
 }
 
 }  // namespace
