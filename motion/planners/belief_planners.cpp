@@ -17,7 +17,7 @@ using Eigen::Isometry3d;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kNearest = 10;             // candidates of the vertex choice (SPEC 5.6)
-constexpr int kMaxFailures = 50;         // failed expansions before a vertex is retired
+constexpr int kMaxFailures = 50;         // failed expansions before a vertex is retired (not the root)
 constexpr int kMaxBranchings = 5;        // K: splits on a path
 constexpr double kMinSiblingShare = 0.1; // siblings planned for (concerrt.hpp)
 
@@ -81,6 +81,14 @@ class BeliefPlanner final : public Planner {
     vertices_.push_back(std::move(v));
     failures_.push_back(0);
     return static_cast<int>(vertices_.size()) - 1;
+  }
+
+  /// A failed expansion of v. The main tree's root is never retired: CERRT's reference code
+  /// (Sieverling et al., rl::plan::Cerrt::solve) counts failures of every vertex but the start, so a
+  /// start whose first actions are all rejected (every insertion splitting by contact state, for
+  /// CERRT) is still expanded until one is not.
+  void count_failure(int v) {
+    if (v != 0) ++failures_[static_cast<std::size_t>(v)];
   }
 
   [[nodiscard]] int first_unsolved() const {
@@ -157,7 +165,7 @@ class BeliefPlanner final : public Planner {
   int try_action(int t, int v, const Action& action) {
     const ActionResult r = execute(context_, vertices_[static_cast<std::size_t>(v)].belief, action, rng_());
     if (!r.ok()) {
-      ++failures_[static_cast<std::size_t>(v)];
+      count_failure(v);
       return -1;
     }
     std::vector<Sibling> siblings = split_by_contact(r.belief);
@@ -172,7 +180,7 @@ class BeliefPlanner final : public Planner {
       return add_vertex(std::move(x));
     }
     if (!contingent_ || branchings + 1 > kMaxBranchings) {
-      ++failures_[static_cast<std::size_t>(v)];
+      count_failure(v);
       return -1;
     }
     const int split = splits_++;
