@@ -19,7 +19,8 @@
 // Own checks (exit status 1): the inserted peg's contact state is the problem's goal contact and
 // not empty; our RRT-Connect reaches the goal in >= 95 % of the runs of every
 // task (SPEC 5.6 acceptance for the RRT family); on the corner, mean US(ConCERRT) < mean
-// US(CERRT) < US(RRT-Connect) = 1 (the report's ordering).
+// US(CERRT) < US(RRT-Connect) = 1 (the report's ordering); on the generated peg, CERRT and
+// ConCERRT each reach the goal in >= 90 % of the runs with mean US < 1 (issue 9).
 #include <benchmark/benchmark.h>
 
 #include <fcl/fcl.h>
@@ -29,6 +30,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -256,11 +258,12 @@ void run_seeds(benchmark::State& state, const Task& task, const std::string& pla
   }
 }
 
-/// `planner` on `task` for seeds 1..seeds: success share, median wall time of the solved runs (the
-/// particles run on TBB workers, which the calling thread's CPU time misses), mean US, contact
-/// share and beliefs over the solved ones; `iterations` sums every run's.
-Outcome outcome_over_seeds(const Task& task, const std::string& planner, int seeds, const Termination& termination,
-                           long& iterations) {
+/// `planner` on `task` for seeds 1..seeds, each run stopped by its own `budget()` (a time limit
+/// starts with its run): success share, median wall time of the solved runs (the particles run on
+/// TBB workers, which the calling thread's CPU time misses), mean US, contact share and beliefs
+/// over the solved ones; `iterations` sums every run's.
+Outcome outcome_over_seeds(const Task& task, const std::string& planner, int seeds,
+                           const std::function<Termination()>& budget, long& iterations) {
   std::vector<double> times;
   Outcome o;
   int solved = 0;
@@ -269,7 +272,7 @@ Outcome outcome_over_seeds(const Task& task, const std::string& planner, int see
     p.seed = static_cast<std::uint64_t>(seed);
     auto x = make_planner(planner);
     x->setup(p);
-    const Policy policy = x->solve(termination);
+    const Policy policy = x->solve(budget());
     iterations += policy.iterations;
     if (!policy.solved) continue;
     const PolicyScore s = score(policy, p.gamma, p.rho);
@@ -303,7 +306,7 @@ void report_outcome(benchmark::State& state, const Outcome& o) {
 void belief_seeds(benchmark::State& state, const Task& task, const std::string& planner) {
   for (auto _ : state) {
     long iterations = 0;
-    const Outcome o = outcome_over_seeds(task, planner, kSeeds, Termination::iterations(4000), iterations);
+    const Outcome o = outcome_over_seeds(task, planner, kSeeds, [] { return Termination::iterations(4000); }, iterations);
     outcomes[task.name + "/" + planner] = o;
     report_outcome(state, o);
   }
@@ -313,12 +316,15 @@ void belief_seeds(benchmark::State& state, const Task& task, const std::string& 
 /// 0.95): the Factory round and rectangular pegs and the generated 0.1 mm-clearance peg
 /// (tests/motion/peg_fixture.hpp), kPegSeeds seeds of kTimeLimit each: success, median wall time
 /// of the solved runs, mean US, contact share and beliefs (issue 9's table, docs/performance.md:
-/// planners; reported, no check: the acceptance is not met yet).
+/// planners). Checked (exit status 1 otherwise): both solve the generated peg in >= 90 % of the
+/// runs with mean US < 1; the Factory pegs are reported only (not solved yet).
 constexpr int kPegSeeds = 20;
 void peg_seeds(benchmark::State& state, const Task& task, const std::string& planner) {
   for (auto _ : state) {
     long iterations = 0;
-    report_outcome(state, outcome_over_seeds(task, planner, kPegSeeds, Termination::seconds(kTimeLimit), iterations));
+    const Outcome o = outcome_over_seeds(task, planner, kPegSeeds, [] { return Termination::seconds(kTimeLimit); }, iterations);
+    outcomes[task.name + "/" + planner] = o;
+    report_outcome(state, o);
     state.counters["iterations_per_run"] = static_cast<double>(iterations) / kPegSeeds;
   }
 }
@@ -419,6 +425,19 @@ int main(int argc, char** argv) {
     if (ours->second.success < 0.95) {
       std::fprintf(stderr, "bench_planners: %s: our RRT-Connect reached the goal in %.0f %% < 95 %% of runs\n",
                    task->name.c_str(), 100 * ours->second.success);
+      status = 1;
+    }
+  }
+  // Issue 9 on the generated peg: CERRT and ConCERRT reach the goal in >= 90 % of 20 runs of 10 s,
+  // with US < 1. The report's ordering of their US is printed, not checked: it does not hold here
+  // (docs/performance.md: both take the same one-action insertion on most seeds).
+  for (const char* planner : {"cerrt", "concerrt"}) {
+    const auto o = outcomes.find(std::string("generated_peg/") + planner);
+    if (o == outcomes.end()) continue;  // filtered out
+    std::printf("generated_peg: %s %.0f %% mean US %.3g\n", planner, 100 * o->second.success, o->second.mean_us);
+    if (o->second.success < 0.9 || !(o->second.mean_us < 1.0)) {
+      std::fprintf(stderr, "bench_planners: generated_peg: %s reached the goal in %.0f %% < 90 %% of runs or US >= 1\n",
+                   planner, 100 * o->second.success);
       status = 1;
     }
   }
