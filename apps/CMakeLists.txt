@@ -12,8 +12,8 @@ target_link_libraries(asm-sequence PRIVATE asmplan_cli asmplan_sequencing asmpla
 
 # asm-motion: one main and one file per subcommand (apps/motion_commands.hpp).
 if(TARGET asmplan_motion)
-  add_executable(asm-motion asm_motion.cpp motion_grasps.cpp motion_plan.cpp motion_data.cpp)
-  target_link_libraries(asm-motion PRIVATE asmplan_cli asmplan_motion asmplan_relations_model asmplan_geometry
+  add_executable(asm-motion asm_motion.cpp motion_grasps.cpp motion_plan.cpp motion_data.cpp motion_compare.cpp)
+  target_link_libraries(asm-motion PRIVATE asmplan_cli asmplan_motion asmplan_sequencing asmplan_relations_model asmplan_geometry
     nlohmann_json::nlohmann_json asmplan_warnings TBB::tbb)
 endif()
 

@@ -2,17 +2,18 @@
 /// The subcommands of asm-motion (apps/asm_motion.cpp): each adds itself to the command line and
 /// returns what to run when it was the one parsed. Options live in state owned by `run`, so a
 /// subcommand is self-contained in its own .cpp (motion_grasps.cpp, motion_plan.cpp).
+#include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
+
+#include "geometry/assembly.hpp"
+#include "motion/algorithm2.hpp"
+#include "motion/cell.hpp"
+#include "relations/relation_set.hpp"
 
 namespace CLI {
 class App;
-}
-namespace asmplan::geometry {
-struct Assembly;
-}
-namespace asmplan::relations {
-struct RelationSet;
 }
 
 namespace asmplan::cli {
@@ -36,6 +37,30 @@ double apply_relations(const relations::RelationSet& relations, const std::strin
 /// `asm-motion data INPUT --relations relations.json ... -o relations.json`: Algorithm 2 over every
 /// part (SPEC 5.8, motion/algorithm2.hpp), the motion section in a copy of relations.json.
 Subcommand add_data_command(CLI::App& parent);
+
+/// What Algorithm 2 runs on (apps/motion_data.cpp): the product, its relations.json (labels, base,
+/// tolerance applied to the product; the parts in the input's order, else InputError naming
+/// --relations) and the cell (--cell, else the default cell); eps_c in mm (apply_relations).
+struct MotionInputs {
+  geometry::Assembly assembly;
+  relations::RelationSet relations;
+  motion::Cell cell;
+  double eps_c = 0.0;
+};
+MotionInputs read_motion_inputs(const std::string& input, const std::optional<std::string>& unit,
+                                const std::string& relations_file, const std::string& cell_file);
+
+/// Algorithm 2's options but the planner (--fallback, --fallback-iterations, --placements,
+/// --max-context, --time-limit, --iterations, --particles, --gamma, --seed), shown with the
+/// defaults `a` holds; shared by `data` and `compare-planners`.
+void add_algorithm2_options(CLI::App& app, motion::Algorithm2Options& a);
+
+/// One stderr line per 5 % of the plans, `asm-motion: <what>40/104 plans, 12.3 s, about 19 s left`.
+std::function<void(std::size_t, std::size_t, double)> progress_printer(const std::string& what);
+
+/// `asm-motion compare-planners INPUT --relations relations.json ... -o comparison.json`: the
+/// report's Fig. 7 (motion/planner_comparison.hpp), implemented in apps/motion_compare.cpp.
+Subcommand add_compare_command(CLI::App& parent);
 
 /// `asm-motion plan ...` (SPEC 5.5-5.8), implemented in apps/motion_plan.cpp.
 Subcommand add_plan_command(CLI::App& parent);

@@ -24,13 +24,6 @@ namespace asmplan::cli {
 
 namespace {
 
-struct DataOptions {
-  std::string input, relations, cell, output, policies, checkpoint;
-  std::optional<std::string> unit;
-  motion::Algorithm2Options algorithm;
-  std::size_t threads = 0;
-};
-
 /// The driver indexes parts as the assembly does: relations.json must list them in that order.
 void check_part_order(const relations::RelationSet& relations, const geometry::Assembly& assembly, const std::string& file) {
   for (std::size_t i = 0; i < assembly.parts.size(); ++i)
@@ -39,17 +32,49 @@ void check_part_order(const relations::RelationSet& relations, const geometry::A
                        "', the input's is '" + assembly.parts[i].name + "' (run asm-relations on this input)");
 }
 
-/// One stderr line per 5 % of the plans: count, elapsed and the time left at the rate so far.
-std::function<void(std::size_t, std::size_t, double)> progress_printer() {
+}  // namespace
+
+MotionInputs read_motion_inputs(const std::string& input, const std::optional<std::string>& unit,
+                                const std::string& relations_file, const std::string& cell_file) {
+  geometry::Assembly assembly = geometry::load_assembly(input, geometry::LoadOptions{unit, {}});
+  relations::RelationSet relations = relations::read_relations(relations_file);
+  const double eps_c = apply_relations(relations, relations_file, assembly);
+  check_part_order(relations, assembly, relations_file);
+  motion::Cell cell = cell_file.empty() ? motion::default_cell(assembly) : motion::read_cell(cell_file, assembly);
+  return {std::move(assembly), std::move(relations), std::move(cell), eps_c};
+}
+
+std::function<void(std::size_t, std::size_t, double)> progress_printer(const std::string& what) {
   auto last = std::make_shared<std::size_t>(0);
-  return [last](std::size_t done, std::size_t total, double seconds) {
+  return [last, what](std::size_t done, std::size_t total, double seconds) {
     const std::size_t step = 20 * done / total;
     if (step == *last && done != total) return;
     *last = step;
     const double left = seconds / static_cast<double>(done) * static_cast<double>(total - done);
-    std::fprintf(stderr, "asm-motion: %zu/%zu plans, %.1f s, about %.0f s left\n", done, total, seconds, left);
+    std::fprintf(stderr, "asm-motion: %s%zu/%zu plans, %.1f s, about %.0f s left\n", what.c_str(), done, total, seconds, left);
   };
 }
+
+void add_algorithm2_options(CLI::App& app, motion::Algorithm2Options& a) {
+  app.add_option("--fallback", a.fallback, "planner deciding feasibility when --planner fails (US 1); \"\" none")->capture_default_str();
+  app.add_option("--fallback-iterations", a.fallback_iterations, "expansions of the fallback planner, -1 none")->capture_default_str();
+  app.add_option("--placements", a.placements, "fixture placements N^f (SPEC 5.3)")->capture_default_str();
+  app.add_option("--max-context", a.max_context, "parts in a context at most (2^N subassemblies per part)")->capture_default_str();
+  app.add_option("--time-limit", a.time_limit, "seconds per plan (a guard; --iterations ends plans reproducibly)")->capture_default_str();
+  app.add_option("--iterations", a.iterations, "expansions per plan, -1 none")->capture_default_str();
+  app.add_option("--particles", a.particles, "particles per belief N")->capture_default_str();
+  app.add_option("--gamma", a.gamma, "CERRT weight in [0, 1] (default: the task's, SPEC 5.8)");
+  app.add_option("--seed", a.seed, "random seed")->capture_default_str();
+}
+
+namespace {
+
+struct DataOptions {
+  std::string input, relations, cell, output, policies, checkpoint;
+  std::optional<std::string> unit;
+  motion::Algorithm2Options algorithm;
+  std::size_t threads = 0;
+};
 
 /// The inputs and options a plan's result depends on (not --threads, not the outputs).
 std::uint64_t run_key(const DataOptions& o) {
@@ -87,15 +112,15 @@ int run_data(const DataOptions& o) {
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
 
-  geometry::Assembly assembly = geometry::load_assembly(o.input, geometry::LoadOptions{o.unit, {}});
-  relations::RelationSet relations = relations::read_relations(o.relations);
+  MotionInputs in = read_motion_inputs(o.input, o.unit, o.relations, o.cell);
+  const geometry::Assembly& assembly = in.assembly;
+  relations::RelationSet& relations = in.relations;
+  const motion::Cell& cell = in.cell;
   motion::Algorithm2Options options = o.algorithm;
-  options.eps_c = apply_relations(relations, o.relations, assembly);
-  check_part_order(relations, assembly, o.relations);
-  options.progress = progress_printer();
+  options.eps_c = in.eps_c;
+  options.progress = progress_printer("");
   options.keep_policies = !o.policies.empty();
   options.input = std::filesystem::path(o.input).filename().string();
-  const motion::Cell cell = o.cell.empty() ? motion::default_cell(assembly) : motion::read_cell(o.cell, assembly);
 
   std::unique_ptr<parallel::Checkpoint> record;
   parallel::on_root([&] {
@@ -142,15 +167,7 @@ Subcommand add_data_command(CLI::App& parent) {
   app->add_option("--cell", o->cell, "asmplan.cell manifest (default: a cell built around the product)");
   app->add_option("--unit", o->unit, "the input's unit when its files do not say: m, cm, mm, in");
   app->add_option("--planner", a.planner, "concerrt | cerrt | rrt | rrtconnect | rrtstar | rrtstarconnect")->capture_default_str();
-  app->add_option("--fallback", a.fallback, "planner deciding feasibility when --planner fails (US 1); \"\" none")->capture_default_str();
-  app->add_option("--fallback-iterations", a.fallback_iterations, "expansions of the fallback planner, -1 none")->capture_default_str();
-  app->add_option("--placements", a.placements, "fixture placements N^f (SPEC 5.3)")->capture_default_str();
-  app->add_option("--max-context", a.max_context, "parts in a context at most (2^N subassemblies per part)")->capture_default_str();
-  app->add_option("--time-limit", a.time_limit, "seconds per plan (a guard; --iterations ends plans reproducibly)")->capture_default_str();
-  app->add_option("--iterations", a.iterations, "expansions per plan, -1 none")->capture_default_str();
-  app->add_option("--particles", a.particles, "particles per belief N")->capture_default_str();
-  app->add_option("--gamma", a.gamma, "CERRT weight in [0, 1] (default: the task's, SPEC 5.8)");
-  app->add_option("--seed", a.seed, "random seed")->capture_default_str();
+  add_algorithm2_options(*app, a);
   app->add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
   app->add_option("--policies", o->policies, "folder for every plan's asmplan.policy file, PART_WITHMASK.json");
   app->add_option("-o,--output", o->output, "relations.json to write (a copy with the motion section)")->required();

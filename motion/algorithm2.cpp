@@ -151,7 +151,10 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
   }
   out.solved = policy.solved;
   const PolicyScore s = score(policy, problem.gamma, problem.rho);
-  if (out.solved) out.us = s.us;
+  if (out.solved) {
+    out.us = s.us;
+    out.contact_share = s.contact_share;
+  }
   if (options.keep_policies) {
     out.policy_file = policy_file_name(assembly, out);
     out.policy = policy_json({options.input, assembly.parts[static_cast<std::size_t>(job.part)].name, "assembly", 0,
@@ -169,6 +172,7 @@ std::string encode_plan(const PlannedSubassembly& p) {
   out.u64(p.solved ? 1 : 0);
   out.text(p.planner);
   out.f64(p.us);
+  out.f64(p.contact_share);
   out.text(p.policy);
   out.text(p.policy_file);
   return std::move(out).bytes();
@@ -182,6 +186,7 @@ PlannedSubassembly decode_plan(const std::string& bytes) {
   p.solved = in.u64() != 0;
   p.planner = in.text();
   p.us = in.f64();
+  p.contact_share = in.f64();
   p.policy = in.text();
   p.policy_file = in.text();
   return p;

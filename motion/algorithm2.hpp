@@ -59,6 +59,7 @@ struct PlannedSubassembly {
   bool solved = false;
   std::string planner;    ///< the planner whose policy this is (Algorithm2Options::fallback when it was used); "" when blocked
   double us = 1.0;        ///< SPEC 5.7 score when solved
+  double contact_share = 0.0;  ///< PolicyScore::contact_share when solved (the planner comparison, report Fig. 7)
   std::string policy;     ///< asmplan.policy text (Algorithm2Options::keep_policies), else empty
   std::string policy_file;  ///< its file name (policy_file_name) when `policy` is kept, else empty
 };
