@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "geometry/errors.hpp"
@@ -165,6 +166,11 @@ ReportInputs read_folder(const fs::path& dir, const Folder& folder) {
     require_format(document, "asmplan.comparison", folder.path("comparison.json"));
     inputs.comparison = parse_comparison(document, folder.path("comparison.json").string());
   }
+  if (folder.has("planner_comparison.json")) {
+    const json document = folder.document("planner_comparison.json");
+    require_format(document, "asmplan.planner_comparison", folder.path("planner_comparison.json"));
+    inputs.planners = parse_planner_comparison(document, folder.path("planner_comparison.json").string());
+  }
   if (folder.has("grasps.json")) {
     JsonFile grasps{"grasps.json", folder.document("grasps.json")};
     require_format(grasps.document, "asmplan.grasps", folder.path("grasps.json"));
@@ -207,6 +213,51 @@ RateComparison parse_comparison(const json& document, const std::string& source)
     comparison.names.push_back(row["name"].get<std::string>());
     comparison.rates.push_back(rate.get<double>());
     comparison.trials.push_back(trials.get<long>());
+  }
+  return comparison;
+}
+
+namespace {
+
+/// `row[key]`'s mean (and std) when the field is a {mean, std} object; nullopt for null.
+std::optional<std::pair<double, double>> optional_mean_std(const json& row, const std::string& key, const std::string& where,
+                                                           double max_mean) {
+  const json& field = row.value(key, json());
+  if (field.is_null()) return std::nullopt;
+  const auto number_in = [&](const char* name, double hi) {
+    const json& v = field.is_object() ? field.value(name, json()) : json();
+    if (!v.is_number() || !(v.get<double>() >= 0.0) || v.get<double>() > hi)
+      throw InputError(where + "." + key + "." + name + (hi > 1.0 ? ": expected a number >= 0" : ": expected a number in [0, 1]"));
+    return v.get<double>();
+  };
+  const double mean = number_in("mean", max_mean);
+  return std::make_pair(mean, number_in("std", std::numeric_limits<double>::max()));
+}
+
+}  // namespace
+
+PlannerComparison parse_planner_comparison(const json& document, const std::string& source) {
+  if (!document.contains("rows") || !document["rows"].is_array() || document["rows"].empty())
+    throw InputError(source + ": rows: expected a non-empty array");
+  PlannerComparison comparison;
+  const json& rows = document["rows"];
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const std::string where = source + ": rows[" + std::to_string(r) + "]";
+    const json& row = rows[r];
+    if (!row.is_object() || !row.contains("planner") || !row["planner"].is_string())
+      throw InputError(where + ".planner: expected a string");
+    PlannerComparison::Row out;
+    out.planner = row["planner"].get<std::string>();
+    const json& rate = row.value("available_rate", json());
+    if (!rate.is_number() || rate.get<double>() < 0.0 || rate.get<double>() > 1.0)
+      throw InputError(where + ".available_rate: expected a number in [0, 1]");
+    out.available_rate = rate.get<double>();
+    const json& trials = row.value("trials", json());
+    if (!trials.is_number_integer() || trials.get<long>() < 1) throw InputError(where + ".trials: expected a whole number >= 1");
+    out.trials = trials.get<long>();
+    if (const auto share = optional_mean_std(row, "contact_share", where, 1.0)) out.contact_share = share->first;
+    out.us = optional_mean_std(row, "us", where, std::numeric_limits<double>::max());
+    comparison.rows.push_back(std::move(out));
   }
   return comparison;
 }

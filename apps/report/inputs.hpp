@@ -1,6 +1,6 @@
 #pragma once
 /// What the plan report reads from an output folder (issue 11): relations.json (asm-relations),
-/// plan.json, pareto.csv and comparison.json (asm-sequence), grasps.json (asmplan.grasps) and policy files
+/// plan.json, pareto.csv and comparison.json (asm-sequence), planner_comparison.json (asm-motion compare-planners), grasps.json (asmplan.grasps) and policy files
 /// (asmplan.policy, asm-motion) when present, and the assembly's meshes when given. Every file is
 /// optional: the page says which sections are absent. A file that is present but unreadable is bad
 /// input (InputError naming the file and field).
@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apps/report/grasps.hpp"
@@ -34,6 +35,20 @@ struct RateComparison {
   std::vector<long> trials;
 };
 
+/// planner_comparison.json (asmplan.planner_comparison, asm-motion compare-planners; the report's
+/// Fig. 7): per planner the available rate of the optimised orders, the mean share of contact
+/// states of its policies and the mean +- sd of their US (none when the planner solved nothing).
+struct PlannerComparison {
+  struct Row {
+    std::string planner;
+    double available_rate = 0.0;  ///< [0, 1]
+    long trials = 0;
+    std::optional<double> contact_share;            ///< [0, 1]
+    std::optional<std::pair<double, double>> us;    ///< mean, sd
+  };
+  std::vector<Row> rows;
+};
+
 /// A JSON file the report summarises: its file name and parsed document.
 struct JsonFile {
   std::string name;
@@ -46,6 +61,7 @@ struct ReportInputs {
   std::optional<nlohmann::json> plan;  ///< asmplan.plan
   std::optional<ParetoFront> pareto;
   std::optional<RateComparison> comparison;  ///< comparison.json
+  std::optional<PlannerComparison> planners;  ///< planner_comparison.json
   std::optional<JsonFile> grasps;      ///< asmplan.grasps
   std::optional<GraspSet> grasp_set;   ///< what the pictures draw of `grasps`
   std::vector<JsonFile> policies;      ///< every DIR/*.json whose format is asmplan.policy, by name
@@ -78,6 +94,10 @@ ParetoFront parse_pareto_csv(const std::string& text, const std::string& source)
 /** The rows of a comparison.json document. @throws InputError naming `source` and the field
  *  (`rows[1].available_rate`) when missing, mistyped or out of range. */
 RateComparison parse_comparison(const nlohmann::json& document, const std::string& source);
+
+/** The rows of a planner_comparison.json document. @throws InputError naming `source` and the
+ *  field (`rows[0].us.std`) when missing, mistyped or out of range. */
+PlannerComparison parse_planner_comparison(const nlohmann::json& document, const std::string& source);
 
 /// The index of the part named `name` in `relations`, or -1.
 int part_index(const relations::RelationSet& relations, const std::string& name);

@@ -102,6 +102,7 @@ std::string status_section(const ReportInputs& in) {
   body += row("plan.json", in.plan.has_value(), "asm-sequence -o");
   body += row("pareto.csv", in.pareto.has_value(), "asm-sequence --pareto");
   body += row("comparison.json", in.comparison.has_value(), "asm-sequence --compare-algorithms");
+  body += row("planner_comparison.json", in.planners.has_value(), "asm-motion compare-planners");
   body += row("grasps.json", in.grasps.has_value(), "asm-motion grasps");
   body += row("policy files (" + policies + ")", !in.policies.empty(), "asm-motion");
   body += row("assembly meshes" + (in.assembly ? " (" + in.assembly->source + ")" : std::string()), in.assembly.has_value(),
@@ -271,6 +272,16 @@ std::string comparison_section(const ReportInputs& in) {
   return section("comparison", title, body);
 }
 
+std::string planners_section(const ReportInputs& in) {
+  const char* title = "Planners compared (the report's Fig. 7)";
+  if (!in.planners) return section("planners", title, absent("no planner_comparison.json (asm-motion compare-planners)"));
+  std::string body = "<p>Per motion planner, on the same Algorithm 2 tasks and seeds: the available rate of the orders "
+                     "optimised on its motion section (SPEC 4.3), the share of its policies' beliefs in contact, and the "
+                     "mean +- sd of their uncertainty score US (eq. 4; 1 for every RRT-family plan, SPEC 5.7).</p>\n"
+                     "<div class=\"plots\">" + planner_bars_svg(*in.planners) + "</div>\n";
+  return section("planners", title, body);
+}
+
 std::string relations_sections(const ReportInputs& in) {
   if (!in.relations)
     return section("part-graph", "Part graph", absent("no relations.json (asm-relations)")) +
@@ -431,7 +442,7 @@ std::string report_html(const ReportInputs& in, const PictureSizes& sizes) {
        << kErrorHookJs << "</script>\n</head>\n<body>\n<h1>" << escape(title(in)) << "</h1>\n"
        << "<p>Written by asm-report " << ASMPLAN_VERSION << " (asmplan.report, version 1) from the files below.</p>\n"
        << status_section(in) << objectives_section(in) << steps_section(in) << pictures_sections(in, pictures)
-       << viewer_section(in) << pareto_section(in) << comparison_section(in) << relations_sections(in) << motion_section(in, grasp_figures, path_figures) << findings_section(in)
+       << viewer_section(in) << pareto_section(in) << comparison_section(in) << planners_section(in) << relations_sections(in) << motion_section(in, grasp_figures, path_figures) << findings_section(in)
        << "<script type=\"application/json\" id=\"report-data\">" << report_data(in) << "</script>\n"
        << "<script>" << three_js() << "</script>\n<script>" << gltf_loader_js() << "</script>\n<script>"
        << orbit_controls_js() << "</script>\n<script>" << kViewerJs << "</script>\n</body>\n</html>\n";

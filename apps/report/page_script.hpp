@@ -90,6 +90,8 @@ inline constexpr const char* kViewerJs = R"JS(
     const result = { errors: window.reportErrors, pictures: [], viewer: { loaded: viewer.loaded, meshes: viewer.meshes },
                      pareto: Array.from(document.querySelectorAll('svg.pareto-plot')).map(svg => svg.querySelectorAll('circle.marker').length),
                      rates: Array.from(document.querySelectorAll('svg.rate-plot')).map(svg => svg.querySelectorAll('rect.bar').length),
+                     planners: Array.from(document.querySelectorAll('svg.planner-plot')).map(svg => [svg.querySelectorAll('rect.bar').length,
+                                                                                                    svg.querySelectorAll('line.error-bar').length]),
                      absent: Array.from(document.querySelectorAll('.absent')).map(e => e.closest('section').id) };
     document.querySelectorAll('img.picture').forEach(img => result.pictures.push({ id: img.dataset.id,
       decoded: img.complete && img.naturalWidth > 0, width: img.naturalWidth, height: img.naturalHeight,

@@ -120,33 +120,107 @@ std::vector<std::string> pareto_svgs(const ParetoFront& front, const std::option
   return plots;
 }
 
-std::string rate_bars_svg(const RateComparison& comparison) {
-  // kTop leaves room for the rate written above a full bar.
-  constexpr double kBar = 44.0, kGap = 22.0, kTop = 22.0;
-  const double plot_width = static_cast<double>(comparison.names.size()) * (kBar + kGap) + kGap;
-  const double width = kMargin + plot_width + 12.0, height = kPlotSize + kTop + kMargin;
-  auto py = [](double rate) { return kTop + (1.0 - rate) * kPlotSize; };
-  std::ostringstream svg;
-  svg << "<svg class=\"rate-plot\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << width << ' ' << height
-      << "\" width=\"" << width << "\" height=\"" << height << "\" role=\"img\">\n";
+namespace {
+
+/// One bar of a bar panel: its name under it, its value (none: no bar, a dash), an optional
+/// +- error and the hover title.
+struct Bar {
+  std::string name;
+  std::optional<double> value;
+  double error = 0.0;
+  std::string title;
+};
+
+// kTop leaves room for the value written above a full bar.
+constexpr double kBar = 44.0, kBarGap = 22.0, kBarTop = 22.0;
+
+double bar_panel_width(std::size_t bars) { return static_cast<double>(bars) * (kBar + kBarGap) + kBarGap; }
+
+/** A bar panel whose frame starts at x = `left` + kMargin: the axis 0..`top` with five grid
+ *  lines labelled `top` x t / 4 in `unit` x `scale`, `title` along the y axis, and per bar a
+ *  `<rect class="bar">` with its title, its value written above it (and a `<line class="error-bar">`
+ *  of +- error when error > 0), its name below. */
+void bar_panel(std::ostringstream& svg, double left, const std::string& title, double top, double scale,
+               const std::string& unit, const std::vector<Bar>& bars) {
+  const double x0 = left + kMargin, width = bar_panel_width(bars.size());
+  auto py = [&](double v) { return kBarTop + (1.0 - std::min(v, top) / top) * kPlotSize; };
   for (int t = 0; t <= 4; ++t) {
-    const double rate = t / 4.0;
-    svg << "<line x1=\"" << kMargin << "\" y1=\"" << py(rate) << "\" x2=\"" << kMargin + plot_width << "\" y2=\"" << py(rate)
-        << "\" stroke=\"#ddd\"/>\n<text x=\"" << kMargin - 4.0 << "\" y=\"" << py(rate) + 3.0
-        << "\" font-size=\"10\" text-anchor=\"end\">" << 25 * t << " %</text>\n";
+    const double v = top * t / 4.0;
+    svg << "<line x1=\"" << x0 << "\" y1=\"" << py(v) << "\" x2=\"" << x0 + width << "\" y2=\"" << py(v)
+        << "\" stroke=\"#ddd\"/>\n<text x=\"" << x0 - 4.0 << "\" y=\"" << py(v) + 3.0
+        << "\" font-size=\"10\" text-anchor=\"end\">" << number(v * scale) << unit << "</text>\n";
   }
-  svg << "<rect x=\"" << kMargin << "\" y=\"" << kTop << "\" width=\"" << plot_width << "\" height=\"" << kPlotSize
-      << "\" fill=\"none\" stroke=\"#444\"/>\n<text transform=\"translate(12," << kTop + kPlotSize / 2.0
-      << ") rotate(-90)\" font-size=\"12\" text-anchor=\"middle\">available rate</text>\n";
-  for (std::size_t r = 0; r < comparison.names.size(); ++r) {
-    const double x = kMargin + kGap + static_cast<double>(r) * (kBar + kGap), rate = comparison.rates[r];
-    svg << "<rect class=\"bar\" x=\"" << x << "\" y=\"" << py(rate) << "\" width=\"" << kBar << "\" height=\""
-        << py(0.0) - py(rate) << "\" fill=\"#1f77b4\"><title>" << escape(comparison.names[r]) << ": "
-        << number(100.0 * rate, 4) << " % of " << comparison.trials[r] << " trials</title></rect>\n"
-        << "<text x=\"" << x + kBar / 2.0 << "\" y=\"" << py(rate) - 4.0 << "\" font-size=\"11\" text-anchor=\"middle\">"
-        << number(100.0 * rate, 4) << " %</text>\n<text x=\"" << x + kBar / 2.0 << "\" y=\"" << kTop + kPlotSize + 16.0
-        << "\" font-size=\"12\" text-anchor=\"middle\">" << escape(comparison.names[r]) << "</text>\n";
+  svg << "<rect x=\"" << x0 << "\" y=\"" << kBarTop << "\" width=\"" << width << "\" height=\"" << kPlotSize
+      << "\" fill=\"none\" stroke=\"#444\"/>\n<text transform=\"translate(" << left + 12.0 << "," << kBarTop + kPlotSize / 2.0
+      << ") rotate(-90)\" font-size=\"12\" text-anchor=\"middle\">" << escape(title) << "</text>\n";
+  for (std::size_t r = 0; r < bars.size(); ++r) {
+    const Bar& bar = bars[r];
+    const double x = x0 + kBarGap + static_cast<double>(r) * (kBar + kBarGap), mid = x + kBar / 2.0;
+    std::string text = "-";
+    double text_y = py(0.0) - 4.0;
+    if (bar.value) {
+      const double v = *bar.value;
+      svg << "<rect class=\"bar\" x=\"" << x << "\" y=\"" << py(v) << "\" width=\"" << kBar << "\" height=\""
+          << py(0.0) - py(v) << "\" fill=\"#1f77b4\"><title>" << escape(bar.title) << "</title></rect>\n";
+      if (bar.error > 0.0)
+        svg << "<line class=\"error-bar\" x1=\"" << mid << "\" y1=\"" << py(std::max(0.0, v - bar.error)) << "\" x2=\"" << mid
+            << "\" y2=\"" << py(v + bar.error) << "\" stroke=\"#222\" stroke-width=\"1.5\"/>\n";
+      text = number(v * scale, 4) + unit;
+      text_y = py(v + bar.error) - 4.0;
+    }
+    svg << "<text x=\"" << mid << "\" y=\"" << text_y << "\" font-size=\"11\" text-anchor=\"middle\">" << escape(text)
+        << "</text>\n<text x=\"" << mid << "\" y=\"" << kBarTop + kPlotSize + 16.0
+        << "\" font-size=\"12\" text-anchor=\"middle\">" << escape(bar.name) << "</text>\n";
   }
+}
+
+/// The opening tag of a bar plot of `panels` panels of `bars` bars each.
+std::string bar_plot_open(const std::string& css_class, std::size_t panels, std::size_t bars) {
+  const double width = static_cast<double>(panels) * (kMargin + bar_panel_width(bars) + 12.0);
+  const double height = kPlotSize + kBarTop + kMargin;
+  std::ostringstream svg;
+  svg << "<svg class=\"" << css_class << "\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << width << ' ' << height
+      << "\" width=\"" << width << "\" height=\"" << height << "\" role=\"img\">\n";
+  return svg.str();
+}
+
+}  // namespace
+
+std::string rate_bars_svg(const RateComparison& comparison) {
+  std::vector<Bar> bars;
+  for (std::size_t r = 0; r < comparison.names.size(); ++r)
+    bars.push_back({comparison.names[r], comparison.rates[r], 0.0,
+                    comparison.names[r] + ": " + number(100.0 * comparison.rates[r], 4) + " % of " +
+                        std::to_string(comparison.trials[r]) + " trials"});
+  std::ostringstream svg;
+  svg << bar_plot_open("rate-plot", 1, bars.size());
+  bar_panel(svg, 0.0, "available rate", 1.0, 100.0, " %", bars);
+  svg << "</svg>";
+  return svg.str();
+}
+
+std::string planner_bars_svg(const PlannerComparison& comparison) {
+  std::vector<Bar> rates, shares, scores;
+  double us_top = 1.0;  // the RRT family's US; higher when a planner's mean + sd exceeds it
+  for (const PlannerComparison::Row& row : comparison.rows) {
+    rates.push_back({row.planner, row.available_rate, 0.0,
+                     row.planner + ": " + number(100.0 * row.available_rate, 4) + " % of " + std::to_string(row.trials) + " trials"});
+    // A planner that solved nothing has neither: a dash in those panels.
+    shares.push_back({row.planner, row.contact_share, 0.0,
+                      row.planner + ": " + number(100.0 * row.contact_share.value_or(0.0), 4) + " % of the policies' beliefs in contact"});
+    scores.push_back({row.planner, std::nullopt, 0.0, ""});
+    if (row.us) {
+      scores.back() = {row.planner, row.us->first, row.us->second,
+                       row.planner + ": US " + number(row.us->first, 4) + " +- " + number(row.us->second, 3)};
+      us_top = std::max(us_top, row.us->first + row.us->second);
+    }
+  }
+  const double panel = kMargin + bar_panel_width(comparison.rows.size()) + 12.0;
+  std::ostringstream svg;
+  svg << bar_plot_open("planner-plot", 3, comparison.rows.size());
+  bar_panel(svg, 0.0, "available rate", 1.0, 100.0, " %", rates);
+  bar_panel(svg, panel, "contact states", 1.0, 100.0, " %", shares);
+  bar_panel(svg, 2.0 * panel, "US (mean +- sd)", us_top, 1.0, "", scores);
   svg << "</svg>";
   return svg.str();
 }

@@ -20,6 +20,12 @@ std::vector<std::string> pareto_svgs(const ParetoFront& front, const std::option
  *  `<rect class="bar">` per row in file order, 0-100 % axis, the rate written above each bar). */
 std::string rate_bars_svg(const RateComparison& comparison);
 
+/** The report's Fig. 7 from planner_comparison.json (`<svg class="planner-plot">`): three panels
+ *  side by side, available rate (0-100 %), share of contact states (0-100 %) and US (mean as the
+ *  bar, +- sd as a `<line class="error-bar">`, axis 0 to max(1, mean + sd)), each with one
+ *  `<rect class="bar">` per planner in file order that has the value (a dash where it has none). */
+std::string planner_bars_svg(const PlannerComparison& comparison);
+
 /** The part graph of `relations` (relations::part_graph_dot) laid out by Graphviz `dot`: nodes
  *  filled with the colour of their task label, edges coloured by contact category and labelled
  *  "category table/kinematic DoC". @throws std::runtime_error when Graphviz fails. */

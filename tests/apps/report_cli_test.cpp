@@ -54,6 +54,10 @@ struct ChainsawOutputs {
     EXPECT_EQ(shell(sh(tool("asm-sequence")) + " " + sh(relations) + " -o " + sh(dir / "plan.json") + " --pareto " +
                     sh(dir / "pareto.csv") + " --compare-algorithms " + sh(dir / "comparison.json") +
                     " --trials 20 --generations 100 2>/dev/null"), 0);
+    // The report's Fig. 7 for two planners on contexts of no part (14 plans each, seconds).
+    EXPECT_EQ(shell(sh(tool("asm-motion")) + " compare-planners " + sh(chainsaw_assembly()) + " --relations " + sh(relations) +
+                    " --planners rrt,rrtconnect --max-context 0 --placements 1 --iterations 60 --trials 5 --generations 20 -o " +
+                    sh(dir / "planner_comparison.json") + " >/dev/null 2>&1"), 0);
   }
   ~ChainsawOutputs() { fs::remove_all(dir); }
 };
@@ -71,7 +75,7 @@ class ReportCli : public asmplan::cli_testing::CliHarness {
   fs::path outputs_without(const std::string& name, const std::vector<std::string>& left_out) const {
     const fs::path dir = work(name);
     fs::create_directories(dir);
-    for (const char* file : {"relations.json", "plan.json", "pareto.csv", "comparison.json"})
+    for (const char* file : {"relations.json", "plan.json", "pareto.csv", "comparison.json", "planner_comparison.json"})
       if (std::find(left_out.begin(), left_out.end(), file) == left_out.end())
         fs::copy_file(chainsaw_outputs() / file, dir / file);
     return dir;
@@ -98,7 +102,9 @@ TEST_F(ReportCli, ChainsawReportIsOneSelfContainedPage) {
   EXPECT_EQ(count(page, "<svg class=\"pareto-plot\""), 1U);
   // One bar per algorithm compared (asm-sequence --compare-algorithms: nsga3, nsga2, mopso).
   EXPECT_EQ(count(page, "<svg class=\"rate-plot\""), 1U);
-  EXPECT_EQ(count(page, "<rect class=\"bar\""), 3U);
+  // And the planner plot (Fig. 7): rrt and rrtconnect in its three panels, every one with a value.
+  EXPECT_EQ(count(page, "<svg class=\"planner-plot\""), 1U);
+  EXPECT_EQ(count(page, "<rect class=\"bar\""), 3U + 3U * 2U);
   // Two heat maps of 14 x 14 cells, the part graph with 14 nodes.
   EXPECT_EQ(count(page, "<svg class=\"heat-map\""), 2U);
   EXPECT_EQ(count(page, "class=\"node\""), 14U);
@@ -114,7 +120,7 @@ TEST_F(ReportCli, MissingInputsAreNamedInTheirSections) {
   fs::create_directories(empty);
   ASSERT_EQ(run(sh(empty)).exit_code, 0);
   const std::string page = slurp(empty / "report.html");
-  for (const char* note : {"no plan.json", "no pareto.csv", "no comparison.json", "no relations.json", "no grasps.json",
+  for (const char* note : {"no plan.json", "no pareto.csv", "no comparison.json", "no planner_comparison.json", "no relations.json", "no grasps.json",
                            "no asmplan.policy files"})
     EXPECT_THAT(page, HasSubstr(note));
   EXPECT_EQ(count(page, "<img class=\"picture\""), 0U);
@@ -223,6 +229,10 @@ TEST_F(ReportCli, BadInputIsOneLineExitTwoAndNoPage) {
   input("bad/comparison.json", R"({"format": "asmplan.comparison", "rows": [{"name": "nsga3", "available_rate": 1.5, "trials": 4}]})");
   expect_bad_input(sh(dir), "comparison.json: rows[0].available_rate: expected a number in [0, 1]");
   fs::remove(dir / "comparison.json");
+  input("bad/planner_comparison.json", R"({"format": "asmplan.planner_comparison", "rows": [{"planner": "rrt",
+    "available_rate": 1, "trials": 4, "contact_share": {"mean": 1.5, "std": 0}}]})");
+  expect_bad_input(sh(dir), "planner_comparison.json: rows[0].contact_share.mean: expected a number in [0, 1]");
+  fs::remove(dir / "planner_comparison.json");
   input("bad/grasps.json", R"({"format": "asmplan.grasps", "contexts": [{"name": "pick"}],
     "parts": [{"name": "P1", "grasps": [{"contact": [0, 0, 0], "feasibility": [{}]}]}]})");
   expect_bad_input(sh(dir), "grasps.json.parts[0].grasps[0].feasibility[0].feasible: missing");
@@ -298,6 +308,10 @@ TEST_F(ReportCli, BrowserLoadsEveryPictureThe3dViewAndTheSlider) {
   EXPECT_EQ(self["rates"][0], comparison["rows"].size());
   EXPECT_THAT(self["absent"].dump(), Not(HasSubstr("viewer-section")));
   EXPECT_THAT(self["absent"].dump(), Not(HasSubstr("comparison")));
+  // The planner plot: 3 panels x 2 planners of bars; US 1 +- 0 for the RRT family, so no error bar.
+  ASSERT_EQ(self["planners"].size(), 1U);
+  EXPECT_EQ(self["planners"][0], nlohmann::json::parse("[6, 0]"));
+  EXPECT_THAT(self["absent"].dump(), Not(HasSubstr("planners")));
 }
 
 TEST_F(ReportCli, BrowserScreenshotHasTheWindowSize) {

@@ -355,6 +355,35 @@ TEST(ReportPlots, RateBarsOnePerRowHeightByRate) {
                InputError);
 }
 
+TEST(ReportPlots, PlannerBarsThreePanelsWithTheUsSpread) {
+  PlannerComparison comparison;
+  comparison.rows = {{"concerrt", 0.5, 20, 0.25, std::make_pair(0.5, 0.25)},
+                     {"rrt", 1.0, 20, 0.0, std::make_pair(1.0, 0.0)},
+                     {"cerrt", 0.0, 20, std::nullopt, std::nullopt}};  // nothing solved: no share, no US
+  const std::string svg = planner_bars_svg(comparison);
+  EXPECT_THAT(svg, ::testing::StartsWith("<svg class=\"planner-plot\""));
+  std::size_t bars = 0, errors = 0;
+  for (std::size_t at = svg.find("<rect class=\"bar\""); at != std::string::npos; at = svg.find("<rect class=\"bar\"", at + 1)) ++bars;
+  for (std::size_t at = svg.find("<line class=\"error-bar\""); at != std::string::npos; at = svg.find("<line class=\"error-bar\"", at + 1))
+    ++errors;
+  EXPECT_EQ(bars, 3U + 2U + 2U);  // every rate; the two shares and scores there are
+  EXPECT_EQ(errors, 1U);          // only concerrt's sd is not 0
+  // Panels of 3 bars are 48 + (3 x 66 + 22) + 12 = 280 units wide; the US panel's frame starts at
+  // 2 x 280 + 48 = 608, its first bar 22 later. Axis 0..1 (max(1, 0.5 + 0.25)) over 260 units from
+  // y = 22: US 0.5 is 130 high from y = 152, its +- 0.25 runs from y = 217 to y = 87 at the bar's middle.
+  EXPECT_THAT(svg, ::testing::HasSubstr("x=\"630\" y=\"152\" width=\"44\" height=\"130\""));
+  EXPECT_THAT(svg, ::testing::HasSubstr("x1=\"652\" y1=\"217\" x2=\"652\" y2=\"87\""));
+  // The contact panel (frame at 280 + 48): concerrt's 25 % is 65 high from y = 217.
+  EXPECT_THAT(svg, ::testing::HasSubstr("x=\"350\" y=\"217\" width=\"44\" height=\"65\""));
+  // cerrt's US: a dash above the axis at its bar's middle, 2 x 66 further.
+  EXPECT_THAT(svg, ::testing::HasSubstr("<text x=\"784\" y=\"278\" font-size=\"11\" text-anchor=\"middle\">-</text>"));
+  // A spread above 1 raises the US axis: 1.5 + 0.5 tops it, so 1.5 is three quarters of 260.
+  comparison.rows = {{"x", 1.0, 4, 0.5, std::make_pair(1.5, 0.5)}};
+  EXPECT_THAT(planner_bars_svg(comparison), ::testing::HasSubstr("y=\"87\" width=\"44\" height=\"195\""));
+  const auto bad = nlohmann::json::parse(R"({"rows": [{"planner": "rrt", "available_rate": 1, "trials": 4, "us": {"mean": 1, "std": -1}}]})");
+  EXPECT_THROW((void)parse_planner_comparison(bad, "p.json"), InputError);
+}
+
 TEST(ReportPlots, PartGraphAndHeatMap) {
   const TwoBoxes t;
   const std::string graph = part_graph_svg(t.relations);
