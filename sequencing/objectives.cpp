@@ -10,6 +10,19 @@ namespace asmplan::sequencing {
 
 namespace {
 
+/// The sum of `terms` in ascending order. Two orders whose objective adds the same terms in another
+/// sequence (a reversed stretch of the path, a part moved where its score does not change) are
+/// equal in exact arithmetic; summed step by step they differ in the last bit, and that bit alone
+/// made one of them dominate, or look non-dominated beside, the other: pareto.csv then listed
+/// orders the enumeration shows dominated (tests/sequencing/sequence_cli_oracle_test.cpp). A fixed
+/// summation order gives equal terms equal bits.
+double order_independent_sum(std::vector<double> terms) {
+  std::sort(terms.begin(), terms.end());
+  double sum = 0.0;
+  for (double t : terms) sum += t;
+  return sum;
+}
+
 /// US / US_max with the convention 0 / 0 = 0 (every score of that task zero).
 double normalised(double score, double max) { return max > 0.0 ? score / max : 0.0; }
 
@@ -93,9 +106,10 @@ int Objectives::task_changes(std::span<const int> order) const {
 }
 
 double Objectives::travel(std::span<const int> order) const {
-  double d = 0.0;
-  for (std::size_t k = 1; k < order.size(); ++k) d += distance_(order[k], order[k - 1]);
-  return d;
+  std::vector<double> steps;
+  steps.reserve(order.size());
+  for (std::size_t k = 1; k < order.size(); ++k) steps.push_back(distance_(order[k], order[k - 1]));
+  return order_independent_sum(std::move(steps));
 }
 
 double Objectives::efficiency(std::span<const int> order) const {
@@ -119,13 +133,14 @@ double Objectives::assembly_uncertainty(int part, const PartSet& earlier) const 
 
 double Objectives::uncertainty(std::span<const int> order) const {
   PartSet earlier(parts_);
-  double sum = 0.0;
+  std::vector<double> steps;
+  steps.reserve(order.size());
   for (const int k : order) {
     const auto& s = scores_[static_cast<std::size_t>(k)];
-    sum += normalised(s.pick, pick_max_) + normalised(s.transport, transport_max_) + assembly_uncertainty(k, earlier);
+    steps.push_back(normalised(s.pick, pick_max_) + normalised(s.transport, transport_max_) + assembly_uncertainty(k, earlier));
     earlier.insert(k);
   }
-  return sum / (3.0 * parts_);
+  return order_independent_sum(std::move(steps)) / (3.0 * parts_);
 }
 
 }  // namespace asmplan::sequencing
