@@ -12,6 +12,7 @@
 #include <tbb/global_control.h>
 
 #include "apps/cli.hpp"
+#include "apps/inputs.hpp"
 #include "apps/motion_commands.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
@@ -36,11 +37,11 @@ void check_part_order(const relations::RelationSet& relations, const geometry::A
 
 MotionInputs read_motion_inputs(const std::string& input, const std::optional<std::string>& unit,
                                 const std::string& relations_file, const std::string& cell_file) {
-  geometry::Assembly assembly = geometry::load_assembly(input, geometry::LoadOptions{unit, {}});
-  relations::RelationSet relations = relations::read_relations(relations_file);
+  geometry::Assembly assembly = load_assembly_on_root(input, geometry::LoadOptions{unit, {}});
+  relations::RelationSet relations = read_relations_on_root(relations_file);
   const double eps_c = apply_relations(relations, relations_file, assembly);
   check_part_order(relations, assembly, relations_file);
-  motion::Cell cell = cell_file.empty() ? motion::default_cell(assembly) : motion::read_cell(cell_file, assembly);
+  motion::Cell cell = cell_on_root(cell_file, assembly);
   return {std::move(assembly), std::move(relations), std::move(cell), eps_c};
 }
 
@@ -104,11 +105,13 @@ std::uint64_t run_key(const DataOptions& o) {
 int run_data(const DataOptions& o) {
   motion::check_options(o.algorithm);
   cli::OutputSet outputs({o.input});
-  outputs.add_inputs({o.relations}, "--relations");
-  if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
-  outputs.claim(o.output, "-o");
-  if (!o.policies.empty()) outputs.claim_directory(o.policies, "--policies");
-  if (!o.checkpoint.empty()) outputs.add_inputs({o.checkpoint}, "--checkpoint");
+  parallel::on_root([&] {  // the root alone writes: the outputs are its paths
+    outputs.add_inputs({o.relations}, "--relations");
+    if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
+    outputs.claim(o.output, "-o");
+    if (!o.policies.empty()) outputs.claim_directory(o.policies, "--policies");
+    if (!o.checkpoint.empty()) outputs.add_inputs({o.checkpoint}, "--checkpoint");
+  });
   std::optional<tbb::global_control> threads;
   if (o.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
 

@@ -9,6 +9,7 @@
 #include "motion/collision_world.hpp"
 #include "motion/edge_sweep.hpp"
 #include "motion/shape.hpp"
+#include "motion/triangle_index.hpp"
 
 namespace asmplan::motion::detail {
 
@@ -33,6 +34,7 @@ struct PlacedLink {
   const Shape* shape = nullptr;
   Eigen::Isometry3d T_WL = Eigen::Isometry3d::Identity();
   Eigen::AlignedBox3d box_W;
+  const TriangleIndex* index = nullptr;  ///< set by the distance queries (proximity.cpp)
 };
 
 /// A triangle pair within eps_c, before the contact rule picks the pairs to report.
@@ -42,11 +44,15 @@ struct ContactCandidate {
   int moving_triangle = -1, fixed_triangle = -1;
 };
 
-/// A static body's triangle, in its frame S, that a query keeps after culling by box.
-struct NearTriangle {
-  int triangle = -1;
-  std::array<Eigen::Vector3d, 3> corners;
-  Eigen::AlignedBox3d box;
+/// A triangle pair of the contact query left by the box and plane bounds, in the static body's
+/// frame S, before its exact distance (proximity.cpp).
+struct PendingPair {
+  Feature moving, fixed;
+  int moving_triangle = -1, fixed_triangle = -1;
+  std::array<Eigen::Vector3d, 3> a, f;  ///< the moving and the static triangle's corners
+  Eigen::Vector3d n_fixed = Eigen::Vector3d::Zero();
+  double facing = 0.0;  ///< dot product of the two normals
+  double bound = 0.0;   ///< a lower bound of the exact distance, mm
 };
 
 /// Per-thread buffers of the queries, so that queries allocate nothing once they have grown.
@@ -56,8 +62,8 @@ struct Scratch {
   std::vector<geometry::RayHit> hits;
   std::vector<Segment> moving, fixed;
   EdgeSweep edges;
-  std::vector<geometry::TriangleRef> near;
-  std::vector<NearTriangle> near_triangles;
+  std::vector<const IndexedTriangle*> near_triangles;
+  std::vector<PendingPair> pending;
   std::vector<ContactCandidate> candidates;
 };
 Scratch& scratch();
@@ -69,8 +75,9 @@ void place_links(const MovingBody& body, const Eigen::Isometry3d& T_WB, std::vec
 bool probes_meet(const PlacedLink& link, const StaticBody& body, double r, Scratch& s);
 
 /** The distance, below `cap` (else cap), from the probe edges at depth r of `from` to the
- *  surface of `into`; T_IF maps from's frame into into's. Exact (segment-triangle in double). */
-double probe_distance(const Shape& from, const Shape& into, const Eigen::Isometry3d& T_IF, double r, double cap,
-                      Scratch& s);
+ *  surface of `into` (its triangles in `into_index`); T_IF maps from's frame into into's. Exact
+ *  (segment-triangle in double). */
+double probe_distance(const Shape& from, const TriangleIndex& into_index, const Shape& into,
+                      const Eigen::Isometry3d& T_IF, double r, double cap, Scratch& s);
 
 }  // namespace asmplan::motion::detail
