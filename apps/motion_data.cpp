@@ -39,6 +39,17 @@ void check_part_order(const relations::RelationSet& relations, const geometry::A
                        "', the input's is '" + assembly.parts[i].name + "' (run asm-relations on this input)");
 }
 
+/// Picking or transport tasks planned (a planner ran) and solved, for the summary line.
+struct TaskCount {
+  std::size_t planned = 0, solved = 0;
+  void add(const std::vector<motion::PlannedToolTask>& tasks) {
+    for (const motion::PlannedToolTask& t : tasks) {
+      planned += t.planner.empty() ? 0 : 1;
+      solved += t.solved ? 1 : 0;
+    }
+  }
+};
+
 /// One stderr line per 5 % of the plans: count, elapsed and the time left at the rate so far.
 std::function<void(std::size_t, std::size_t, double)> progress_printer() {
   auto last = std::make_shared<std::size_t>(0);
@@ -73,6 +84,7 @@ std::uint64_t run_key(const DataOptions& o) {
       .option("fallback-iterations", std::to_string(a.fallback_iterations))
       .option("seed", std::to_string(a.seed))
       .option("policies", o.policies.empty() ? "no" : "yes")
+      .option("tasks", "pick,transport,assembly")  // the jobs' results since issue 10's picking and transport
       .value();
 }
 
@@ -111,22 +123,34 @@ int run_data(const DataOptions& o) {
   if (!parallel::is_root()) return 0;  // the root writes the outputs
   for (const std::string& warning : result.warnings) std::cerr << "asm-motion: warning: " << warning << "\n";
   relations.motion = std::move(result.motion);
-  for (const motion::PlannedSubassembly& p : result.plans) {
-    if (!options.keep_policies) break;
-    if (p.policy_file.empty()) continue;  // a blocked start: nothing was planned
-    const std::filesystem::path file = std::filesystem::path(o.policies) / p.policy_file;
+  const auto write_policy = [&](const std::string& name, const std::string& text) {
+    if (!options.keep_policies || name.empty()) return;  // empty: nothing was planned (a blocked start)
+    const std::filesystem::path file = std::filesystem::path(o.policies) / name;
     outputs.claim(file, "--policies");
-    outputs.set(file, p.policy);
+    outputs.set(file, text);
+  };
+  for (const motion::PlannedSubassembly& p : result.plans) {
+    write_policy(p.policy_file, p.policy);
+    for (const motion::PlannedToolTask& t : p.transports) write_policy(t.policy_file, t.policy);
   }
+  for (const auto& picks : result.picks)
+    for (const motion::PlannedToolTask& t : picks) write_policy(t.policy_file, t.policy);
   outputs.set(o.output, relations::to_json(relations).dump(1) + "\n");
   outputs.commit();
 
   std::size_t solved = 0, context_parts = 0;
-  for (const motion::PlannedSubassembly& p : result.plans) solved += p.solved ? 1 : 0;
+  TaskCount picks, transports;
+  for (const motion::PlannedSubassembly& p : result.plans) {
+    solved += p.solved ? 1 : 0;
+    transports.add(p.transports);
+  }
+  for (const auto& part_picks : result.picks) picks.add(part_picks);
   for (const auto& c : result.contexts) context_parts += c.size();
-  std::printf("%zu parts, %zu subassemblies planned (%zu solved) in %.1f s, %.1f plans/s, mean context %.1f parts\n",
-              assembly.parts.size(), result.plans.size(), solved, result.seconds,
-              static_cast<double>(result.plans.size()) / std::max(result.seconds, 1e-9),
+  std::printf("%zu parts, %zu subassemblies planned (%zu solved), %zu picks (%zu solved), %zu transports (%zu solved) "
+              "in %.1f s, %.1f plans/s, mean context %.1f parts\n",
+              assembly.parts.size(), result.plans.size(), solved, picks.planned, picks.solved, transports.planned,
+              transports.solved, result.seconds,
+              static_cast<double>(result.plans.size() + picks.planned + transports.planned) / std::max(result.seconds, 1e-9),
               static_cast<double>(context_parts) / static_cast<double>(assembly.parts.size()));
   return 0;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
+#include <set>
 
 #include "geometry/errors.hpp"
 #include "motion/planners/planner.hpp"
@@ -44,13 +46,6 @@ std::vector<std::size_t> minimal_indices(const std::vector<PartMask>& masks) {
   return out;
 }
 
-/// A usable grasp class of a part: the parts that block it and the grasp that stands for it (the
-/// first, i.e. best-quality, candidate of the first placement with these blockers).
-struct GraspClass {
-  PartMask blockers;
-  relations::MotionData::SetDetail detail;  // placement, tool, grasp; no policy
-};
-
 /// The classes whose blockers are minimal (minimal_indices).
 std::vector<GraspClass> minimal_classes(const std::vector<GraspClass>& classes) {
   std::vector<PartMask> masks;
@@ -70,6 +65,13 @@ relations::MotionData::SetDetail grasp_detail(int placement, Tool tool, const Ei
   return d;
 }
 
+/// `<part>_<subassembly as hex mask>`: what the policy files of one (part, subassembly) begin with.
+std::string plan_stem(const geometry::Assembly& assembly, const PlannedSubassembly& plan) {
+  PartMask with(words_for(assembly.parts.size()), 0);
+  for (int i : plan.with) set_bit(with, i);
+  return assembly.parts[static_cast<std::size_t>(plan.part)].name + "_" + relations::mask_to_hex(with, assembly.parts.size());
+}
+
 /// splitmix64: decorrelated per-plan seeds from (seed, part, subset).
 std::uint64_t plan_seed(std::uint64_t seed, int part, std::uint64_t subset) {
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(part) * 0x100000001B3ULL + subset + 1);
@@ -78,22 +80,51 @@ std::uint64_t plan_seed(std::uint64_t seed, int part, std::uint64_t subset) {
   return z ^ (z >> 31);
 }
 
+/// The tasks a seed is derived for besides the assembly task (whose seed is plan_seed's).
+enum class SeedTask : int { transport = 1, pick = 2 };
+
+/// A picking or transport task's seed: decorrelated from the assembly plan's `plan` and per grasp class.
+std::uint64_t tool_task_seed(std::uint64_t plan, SeedTask task, int grasp) {
+  return plan_seed(plan, static_cast<int>(task), static_cast<std::uint64_t>(grasp));
+}
+
 /// Distance between two boxes (0 when they meet).
 double box_distance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
   const Eigen::Vector3d gap = (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0);
   return gap.norm();
 }
 
+/// The grasps usable at a placement that are infeasible in the part's tray, for the reason a part
+/// has no grasp class: how many collide there, how many the arm does not reach, and the first one's reason.
+struct TrayFailures {
+  std::set<std::size_t> grasps, unreachable;
+  std::string first;
+  void add(std::size_t grasp, const Feasibility& in_tray) {
+    if (!grasps.insert(grasp).second) return;
+    if (in_tray.unreachable) unreachable.insert(grasp);
+    if (first.empty()) first = in_tray.reason();
+  }
+  [[nodiscard]] std::string reason() const {
+    return "no grasp usable at a placement is feasible in its tray (of " + std::to_string(grasps.size()) + ": " +
+           std::to_string(grasps.size() - unreachable.size()) + " collide there, " + std::to_string(unreachable.size()) +
+           " out of the arm's reach; first: " + first + ")";
+  }
+};
+
 /// Per part, its usable grasp classes at any placement: the parts its grasps hit in the complete
-/// product, minimal sets only. A grasp that hits the part itself, a cell body or is out of reach
-/// is no grasp at all.
-std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& assembly, const ProductGrasps& grasps) {
+/// product, minimal sets only. A grasp that is infeasible in the part's tray (SPEC 5.8: the arm
+/// reaches the grasp at pick), hits the part itself or a cell body, or is out of reach at the
+/// placement is no grasp at all. `why[k]` says why part k has no class ("" when it has one).
+std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& assembly, const ProductGrasps& grasps,
+                                                   std::vector<std::string>& why) {
   const std::size_t n = assembly.parts.size();
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < n; ++i) index[assembly.parts[i].name] = static_cast<int>(i);
   std::vector<std::vector<GraspClass>> out(n);
+  why.assign(n, "");
   for (const PartGrasps& pg : grasps.parts) {
     std::vector<GraspClass> classes;
+    TrayFailures tray;  // of the grasps usable at a placement
     for (std::size_t c = 1; c < pg.feasibility.size(); ++c)  // context 0 is "pick"
       for (std::size_t g = 0; g < pg.feasibility[c].size(); ++g) {
         const Feasibility& f = pg.feasibility[c][g];
@@ -105,10 +136,16 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
           only_parts = only_parts && it != index.end();
           if (it != index.end()) set_bit(mask, it->second);
         }
-        if (only_parts)
-          classes.push_back({std::move(mask), grasp_detail(static_cast<int>(c) - 1, pg.tool, pg.candidates[g].T_AG)});
+        if (!only_parts) continue;
+        const Feasibility& in_tray = pg.feasibility[0][g];
+        if (!in_tray.feasible()) {
+          tray.add(g, in_tray);
+          continue;
+        }
+        classes.push_back({std::move(mask), pg.candidates[g], grasp_detail(static_cast<int>(c) - 1, pg.tool, pg.candidates[g].T_AG)});
       }
     out[pg.part] = minimal_classes(classes);
+    if (out[pg.part].empty()) why[pg.part] = tray.grasps.empty() ? "no grasp usable at any placement" : tray.reason();
   }
   return out;
 }
@@ -116,10 +153,121 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
 struct Job {
   int part = 0;
   std::uint64_t subset = 0;  // bit j: context[j] present
+  bool pick = false;         // the part's picking tasks instead of an assembly plan
 };
 
-PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations::RelationSet& relations,
-                            const std::vector<int>& context, const Job& job, const Algorithm2Options& options) {
+/// A task's policy by options.planner, else (unsolved) by the fallback; `planner` names the one used.
+Policy solve_task(const PlanningProblem& problem, const Algorithm2Options& options, std::string& planner) {
+  const auto solve = [&](const std::string& name, long iterations) {
+    auto p = make_planner(name);
+    p->setup(problem);
+    Termination termination = Termination::seconds(options.time_limit);
+    termination.max_iterations = iterations;
+    return p->solve(termination);
+  };
+  planner = options.planner;
+  Policy policy = solve(options.planner, options.iterations);
+  if (!policy.solved && !options.fallback.empty() && options.fallback != options.planner) {
+    planner = options.fallback;
+    policy = solve(options.fallback, options.fallback_iterations);
+  }
+  return policy;
+}
+
+/// The options' overrides on a task's problem: gamma (when given), particles, seed.
+void apply_options(PlanningProblem& problem, const Algorithm2Options& options, std::uint64_t seed) {
+  if (options.gamma >= 0.0) problem.gamma = options.gamma;
+  problem.particles = options.particles;
+  problem.seed = seed;
+}
+
+/// A picking or transport task planned (SPEC 5.8): not planned when its start or goal pose
+/// collides (no motion can begin or end there), else solved by solve_task; `file` names its
+/// policy when policies are kept.
+PlannedToolTask plan_tool_task(const PlanningProblem& problem, int grasp, const Algorithm2Options& options,
+                               const PolicyHeader& header, const std::string& file) {
+  PlannedToolTask out;
+  out.grasp = grasp;
+  if (problem.world->colliding(problem.body, problem.start)) {
+    out.why = header.task + ": the start pose collides";
+    return out;
+  }
+  if (problem.world->colliding(problem.body, problem.goal)) {
+    out.why = header.task + ": the goal pose collides";
+    return out;
+  }
+  const Policy policy = solve_task(problem, options, out.planner);
+  out.solved = policy.solved;
+  const PolicyScore s = score(policy, problem.gamma, problem.rho);
+  if (out.solved) out.us = s.us;
+  else out.why = header.task + ": not solved by " + out.planner;
+  if (options.keep_policies) {
+    out.policy_file = file;
+    out.policy = policy_json(header, policy, s);
+  }
+  return out;
+}
+
+ToolTaskOptions tool_task_options(const Algorithm2Options& options) {
+  ToolTaskOptions tool;
+  tool.eps_c = options.eps_c;
+  return tool;
+}
+
+/// `<part>_<subassembly mask>_transport<grasp class>.json`, `<part>_pick<grasp class>.json`.
+std::string tool_policy_file(const std::string& stem, const char* task, int grasp) {
+  return stem + "_" + task + std::to_string(grasp) + ".json";
+}
+
+/// Per grasp class, the transport of the part (SPEC 5.8) to the assembly task's start `problem`
+/// with the parts of `plan` on the fixture at the class's placement; only for a solved plan.
+std::vector<PlannedToolTask> plan_transports(const geometry::Assembly& assembly, const Cell& cell,
+                                             const std::vector<GraspClass>& grasps, const PlannedSubassembly& plan,
+                                             const std::vector<bool>& present, const PlanningProblem& problem,
+                                             const Algorithm2Options& options) {
+  std::vector<PlannedToolTask> out;
+  const std::string stem = plan_stem(assembly, plan);
+  for (std::size_t g = 0; g < grasps.size(); ++g) {
+    const int grasp = static_cast<int>(g);
+    const bool blocked = std::any_of(plan.with.begin(), plan.with.end(), [&](int i) { return has_bit(grasps[g].blockers, i); });
+    if (!plan.solved || blocked) {
+      PlannedToolTask skipped;
+      skipped.grasp = grasp;
+      skipped.why = plan.solved ? "transport: a present part blocks the grasp" : "transport: the assembly task is not solved";
+      out.push_back(std::move(skipped));
+      continue;
+    }
+    TaskWorld world;
+    PlanningProblem transport = transport_task_to(assembly, cell, plan.part, grasps[g].grasp, present, grasps[g].detail.placement,
+                                                  problem.start, tool_task_options(options), world);
+    apply_options(transport, options, tool_task_seed(problem.seed, SeedTask::transport, grasp));
+    const PolicyHeader header{options.input, assembly.parts[static_cast<std::size_t>(plan.part)].name, "transport",
+                              grasps[g].detail.placement, transport.gamma, transport.particles, transport.seed};
+    out.push_back(plan_tool_task(transport, grasp, options, header,
+                                 tool_policy_file(stem, "transport", grasp)));
+  }
+  return out;
+}
+
+/// Per grasp class, the picking task of part k (SPEC 5.8).
+std::vector<PlannedToolTask> plan_picks(const geometry::Assembly& assembly, const Cell& cell, int part,
+                                        const std::vector<GraspClass>& grasps, const Algorithm2Options& options) {
+  std::vector<PlannedToolTask> out;
+  const std::string& name = assembly.parts[static_cast<std::size_t>(part)].name;
+  for (std::size_t g = 0; g < grasps.size(); ++g) {
+    const int grasp = static_cast<int>(g);
+    TaskWorld world;
+    PlanningProblem pick = pick_task(assembly, cell, part, grasps[g].grasp, tool_task_options(options), world);
+    apply_options(pick, options, tool_task_seed(plan_seed(options.seed, part, 0), SeedTask::pick, grasp));
+    const PolicyHeader header{options.input, name, "pick", 0, pick.gamma, pick.particles, pick.seed};
+    out.push_back(plan_tool_task(pick, grasp, options, header, tool_policy_file(name, "pick", grasp)));
+  }
+  return out;
+}
+
+PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations::RelationSet& relations, const Cell& cell,
+                            const std::vector<int>& context, const std::vector<GraspClass>& grasps, const Job& job,
+                            const Algorithm2Options& options) {
   PlannedSubassembly out;
   out.part = job.part;
   for (std::size_t j = 0; j < context.size(); ++j)
@@ -128,37 +276,53 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
   for (int i : out.with) present[static_cast<std::size_t>(i)] = true;
   AssemblyTaskOptions task;
   task.insertion = -removal_direction(relations, job.part, out.with);
+  task.eps_c = options.eps_c;
   TaskWorld world;
   PlanningProblem problem = assembly_task(assembly, job.part, present, task, world);
-  if (options.gamma >= 0.0) problem.gamma = options.gamma;
-  problem.particles = options.particles;
-  problem.seed = plan_seed(options.seed, job.part, job.subset);
+  apply_options(problem, options, plan_seed(options.seed, job.part, job.subset));
   // A start inside a present part (the straight approach into the fit is blocked, tasks.hpp) is
   // no plan: planners would only spend their initial belief's redraws and every expansion on it.
-  if (blocked_start(problem)) return out;
-  const auto solve = [&](const std::string& name, long iterations) {
-    auto planner = make_planner(name);
-    planner->setup(problem);
-    Termination termination = Termination::seconds(options.time_limit);
-    termination.max_iterations = iterations;
-    return planner->solve(termination);
-  };
-  out.planner = options.planner;
-  Policy policy = solve(options.planner, options.iterations);
-  if (!policy.solved && !options.fallback.empty() && options.fallback != options.planner) {
-    out.planner = options.fallback;
-    policy = solve(options.fallback, options.fallback_iterations);
+  if (!blocked_start(problem)) {
+    const Policy policy = solve_task(problem, options, out.planner);
+    out.solved = policy.solved;
+    const PolicyScore s = score(policy, problem.gamma, problem.rho);
+    if (out.solved) out.us = s.us;
+    if (options.keep_policies) {
+      out.policy_file = policy_file_name(assembly, out);
+      out.policy = policy_json({options.input, assembly.parts[static_cast<std::size_t>(job.part)].name, "assembly", 0,
+                                problem.gamma, problem.particles, problem.seed},
+                               policy, s);
+    }
   }
-  out.solved = policy.solved;
-  const PolicyScore s = score(policy, problem.gamma, problem.rho);
-  if (out.solved) out.us = s.us;
-  if (options.keep_policies) {
-    out.policy_file = policy_file_name(assembly, out);
-    out.policy = policy_json({options.input, assembly.parts[static_cast<std::size_t>(job.part)].name, "assembly", 0,
-                              problem.gamma, problem.particles, problem.seed},
-                             policy, s);
-  }
+  out.transports = plan_transports(assembly, cell, grasps, out, present, problem, options);
   return out;
+}
+
+void encode_tool_tasks(parallel::ByteWriter& out, const std::vector<PlannedToolTask>& tasks) {
+  out.u64(tasks.size());
+  for (const PlannedToolTask& t : tasks) {
+    out.i64(t.grasp);
+    out.u64(t.solved ? 1 : 0);
+    out.text(t.planner);
+    out.f64(t.us);
+    out.text(t.why);
+    out.text(t.policy);
+    out.text(t.policy_file);
+  }
+}
+
+std::vector<PlannedToolTask> decode_tool_tasks(parallel::ByteReader& in) {
+  std::vector<PlannedToolTask> tasks(in.u64());
+  for (PlannedToolTask& t : tasks) {
+    t.grasp = static_cast<int>(in.i64());
+    t.solved = in.u64() != 0;
+    t.planner = in.text();
+    t.us = in.f64();
+    t.why = in.text();
+    t.policy = in.text();
+    t.policy_file = in.text();
+  }
+  return tasks;
 }
 
 /// A plan's outcome as the bytes parallel::distribute moves and a checkpoint keeps.
@@ -171,6 +335,7 @@ std::string encode_plan(const PlannedSubassembly& p) {
   out.f64(p.us);
   out.text(p.policy);
   out.text(p.policy_file);
+  encode_tool_tasks(out, p.transports);
   return std::move(out).bytes();
 }
 
@@ -184,18 +349,35 @@ PlannedSubassembly decode_plan(const std::string& bytes) {
   p.us = in.f64();
   p.policy = in.text();
   p.policy_file = in.text();
+  p.transports = decode_tool_tasks(in);
   return p;
 }
 
-/// A plan's expected cost: the triangles its collision checks meet (the moving part and those present).
-double expected_cost(const geometry::Assembly& assembly, const std::vector<int>& context, const Job& job) {
-  double triangles = static_cast<double>(assembly.parts[static_cast<std::size_t>(job.part)].mesh.triangles.size());
-  for (std::size_t j = 0; j < context.size(); ++j)
-    if ((job.subset >> j) & 1U) triangles += static_cast<double>(assembly.parts[static_cast<std::size_t>(context[j])].mesh.triangles.size());
-  return triangles;
+std::string encode_picks(const std::vector<PlannedToolTask>& picks) {
+  parallel::ByteWriter out;
+  encode_tool_tasks(out, picks);
+  return std::move(out).bytes();
 }
 
-/// Every part's context and the (part, subset) jobs over them, in (part, subset) order.
+std::vector<PlannedToolTask> decode_picks(const std::string& bytes) {
+  parallel::ByteReader in(bytes);
+  return decode_tool_tasks(in);
+}
+
+/// A job's expected cost: the triangles its collision checks meet (assembly: the moving part and
+/// those present; picking: every part, all in their trays).
+double expected_cost(const geometry::Assembly& assembly, const std::vector<int>& context, const Job& job) {
+  const auto triangles = [&](std::size_t i) { return static_cast<double>(assembly.parts[i].mesh.triangles.size()); };
+  double sum = triangles(static_cast<std::size_t>(job.part));
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
+    if (job.pick && static_cast<int>(i) != job.part) sum += triangles(i);
+  for (std::size_t j = 0; j < context.size(); ++j)
+    if (!job.pick && ((job.subset >> j) & 1U)) sum += triangles(static_cast<std::size_t>(context[j]));
+  return sum;
+}
+
+/// Every part's context and the jobs over them: the (part, subset) plans in (part, subset) order,
+/// then one picking job per part.
 std::vector<Job> context_jobs(const geometry::Assembly& assembly, const relations::RelationSet& relations,
                               const Algorithm2Options& options, Algorithm2Result& result) {
   std::vector<Job> jobs;
@@ -206,61 +388,97 @@ std::vector<Job> context_jobs(const geometry::Assembly& assembly, const relation
       result.warnings.push_back("part '" + assembly.parts[static_cast<std::size_t>(k)].name + "': context cut to the " +
                                 std::to_string(options.max_context) + " nearest parts (--max-context)");
     const std::uint64_t subsets = std::uint64_t{1} << result.contexts.back().size();
-    for (std::uint64_t s = 0; s < subsets; ++s) jobs.push_back({k, s});
+    for (std::uint64_t s = 0; s < subsets; ++s) jobs.push_back({k, s, false});
   }
+  for (int k = 0; k < static_cast<int>(assembly.parts.size()); ++k) jobs.push_back({k, 0, true});
   return jobs;
 }
 
-/// A solved plan as a motion-set ingredient: the context parts it was not planned with.
-struct PlanClass {
-  PartMask lacking;
-  std::string policy;  // its policy file, "" when none is written
+/// A candidate motion set: its blockers and what it is.
+struct SetCandidate {
+  PartMask blockers;
+  relations::MotionData::SetDetail detail;
 };
 
-/// The motion section from the plans (grouped by part, (part, subset) order) and grasp classes:
-/// per part one set per minimal (plan blockers | grasp blockers), described by its grasp and plan.
+/// The lowest US of the solved tasks, or nothing when none is solved.
+std::optional<double> best_us(const std::vector<const PlannedToolTask*>& tasks) {
+  std::optional<double> best;
+  for (const PlannedToolTask* t : tasks)
+    if (t->solved) best = std::min(best.value_or(t->us), t->us);
+  return best;
+}
+
+/// Why part k has no motion set, from its first failure along pick, assembly, transport.
+std::string no_set_reason(const std::string& grasp_why, const std::vector<PlannedToolTask>& picks,
+                          const std::vector<const PlannedSubassembly*>& plans) {
+  if (!grasp_why.empty()) return grasp_why;
+  if (std::none_of(picks.begin(), picks.end(), [](const PlannedToolTask& t) { return t.solved; }))
+    return "picking failed with every grasp (first: " + picks.front().why + ")";
+  const auto solved = std::find_if(plans.begin(), plans.end(), [](const PlannedSubassembly* p) { return p->solved; });
+  if (solved == plans.end()) return "no assembly task into a subassembly of its context was solved";
+  for (const PlannedSubassembly* p : plans)
+    for (const PlannedToolTask& t : p->transports)
+      if (p->solved && !t.solved) return "no solved assembly task has a solved transport and pick (first: " + t.why + ")";
+  return "no grasp class with a solved pick has a solved transport";
+}
+
+/// The motion section from the plans (grouped by part, (part, subset) order), picks and grasp
+/// classes: per part one set per minimal (plan blockers | grasp blockers) over the (plan, grasp
+/// class) pairs whose assembly, transport and pick are solved, described by its grasp and
+/// policies; US per task; the reason for every part without a set.
 relations::MotionData motion_data(std::size_t n, const std::vector<std::vector<int>>& contexts,
-                                  const std::vector<PlannedSubassembly>& plans,
-                                  const std::vector<std::vector<GraspClass>>& grasps) {
+                                  const std::vector<PlannedSubassembly>& plans, const std::vector<std::vector<GraspClass>>& grasps,
+                                  const std::vector<std::vector<PlannedToolTask>>& picks, const std::vector<std::string>& grasp_why) {
   relations::MotionData data;
   data.feasible = relations::IntMatrix::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   data.set_masks.resize(n);
   data.set_details.resize(n);
   data.uncertainty.resize(n);
-  std::vector<std::vector<PlanClass>> plan_classes(n);
-  for (const PlannedSubassembly& p : plans) {
-    const auto k = static_cast<std::size_t>(p.part);
-    if (!p.solved) continue;
-    PartMask with(words_for(n), 0), lacking(words_for(n), 0);
-    for (int i : p.with) set_bit(with, i);
-    for (int i : contexts[k])
-      if (!has_bit(with, i)) set_bit(lacking, i);
-    plan_classes[k].push_back({lacking, p.policy_file});
-    data.uncertainty[k].assembly.push_back({with, p.us});
-  }
+  data.reasons.resize(n);
+  std::vector<std::vector<const PlannedSubassembly*>> by_part(n);
+  for (const PlannedSubassembly& p : plans) by_part[static_cast<std::size_t>(p.part)].push_back(&p);
   for (std::size_t k = 0; k < n; ++k) {
-    std::vector<PartMask> plan_masks;
-    for (const PlanClass& c : plan_classes[k]) plan_masks.push_back(c.lacking);
-    std::vector<PartMask> blockers;
-    std::vector<relations::MotionData::SetDetail> details;
-    for (std::size_t plan : minimal_indices(plan_masks))
-      for (const GraspClass& grasp : grasps[k]) {
-        PartMask both = plan_masks[plan];
-        for (std::size_t w = 0; w < both.size(); ++w) both[w] |= grasp.blockers[w];
-        blockers.push_back(std::move(both));
-        details.push_back(grasp.detail);
-        details.back().policy = plan_classes[k][plan].policy;
+    std::vector<const PlannedToolTask*> all_picks;
+    for (const PlannedToolTask& t : picks[k]) all_picks.push_back(&t);
+    data.uncertainty[k].pick = best_us(all_picks).value_or(1.0);
+    std::optional<double> transport;
+    std::vector<SetCandidate> candidates;
+    for (const PlannedSubassembly* p : by_part[k]) {
+      if (!p->solved) continue;
+      PartMask with(words_for(n), 0), lacking(words_for(n), 0);
+      for (int i : p->with) set_bit(with, i);
+      for (int i : contexts[k])
+        if (!has_bit(with, i)) set_bit(lacking, i);
+      std::vector<const PlannedToolTask*> usable;  // transports whose grasp is picked too
+      for (const PlannedToolTask& t : p->transports) {
+        const auto g = static_cast<std::size_t>(t.grasp);
+        if (!t.solved || !picks[k][g].solved) continue;
+        usable.push_back(&t);
+        SetCandidate c{lacking, grasps[k][g].detail};
+        for (std::size_t w = 0; w < c.blockers.size(); ++w) c.blockers[w] |= grasps[k][g].blockers[w];
+        c.detail.policy = p->policy_file;
+        c.detail.pick_policy = picks[k][g].policy_file;
+        c.detail.transport_policy = t.policy_file;
+        candidates.push_back(std::move(c));
       }
-    for (std::size_t b : minimal_indices(blockers)) {
+      const std::optional<double> entry_transport = best_us(usable);
+      if (entry_transport) transport = std::min(transport.value_or(*entry_transport), *entry_transport);
+      data.uncertainty[k].assembly.push_back({with, p->us, entry_transport});
+    }
+    data.uncertainty[k].transport = transport.value_or(1.0);
+    std::vector<PartMask> masks;
+    for (const SetCandidate& c : candidates) masks.push_back(c.blockers);
+    for (std::size_t b : minimal_indices(masks)) {
       PartMask feasible_with(words_for(n), 0);
       for (int i = 0; i < static_cast<int>(n); ++i)
-        if (i != static_cast<int>(k) && !has_bit(blockers[b], i)) {
+        if (i != static_cast<int>(k) && !has_bit(masks[b], i)) {
           set_bit(feasible_with, i);
           data.feasible(i, static_cast<Eigen::Index>(k)) = 1;
         }
       data.set_masks[k].push_back(std::move(feasible_with));
-      data.set_details[k].push_back(details[b]);
+      data.set_details[k].push_back(candidates[b].detail);
     }
+    if (data.set_masks[k].empty()) data.reasons[k] = no_set_reason(grasp_why[k], picks[k], by_part[k]);
   }
   return data;
 }
@@ -284,10 +502,7 @@ void check_options(const Algorithm2Options& a) {
 }
 
 std::string policy_file_name(const geometry::Assembly& assembly, const PlannedSubassembly& plan) {
-  PartMask with(words_for(assembly.parts.size()), 0);
-  for (int i : plan.with) set_bit(with, i);
-  return assembly.parts[static_cast<std::size_t>(plan.part)].name + "_" + relations::mask_to_hex(with, assembly.parts.size()) +
-         ".json";
+  return plan_stem(assembly, plan) + ".json";
 }
 
 Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int part, const std::vector<int>& present) {
@@ -347,10 +562,11 @@ Algorithm2Result run_algorithm2(const geometry::Assembly& assembly, const relati
   ProductGraspOptions grasp_options;
   grasp_options.placements = options.placements;
   grasp_options.eps_c = options.eps_c;
-  const std::vector<std::vector<GraspClass>> grasps = grasp_classes(assembly, product_grasps(assembly, cell, all, grasp_options));
+  std::vector<std::string> grasp_why;
+  result.grasps = grasp_classes(assembly, product_grasps(assembly, cell, all, grasp_options), grasp_why);
   for (std::size_t k = 0; k < n; ++k)
-    if (grasps[k].empty() && k != assembly.base_index())
-      result.warnings.push_back("part '" + assembly.parts[k].name + "': no grasp usable at any placement");
+    if (!grasp_why[k].empty() && k != assembly.base_index())
+      result.warnings.push_back("part '" + assembly.parts[k].name + "': " + grasp_why[k]);
 
   const auto start = std::chrono::steady_clock::now();
   std::size_t done = 0;
@@ -365,11 +581,22 @@ Algorithm2Result run_algorithm2(const geometry::Assembly& assembly, const relati
   plans.count = jobs.size();
   for (const Job& job : jobs) plans.cost.push_back(expected_cost(assembly, result.contexts[static_cast<std::size_t>(job.part)], job));
   plans.run = [&](std::size_t j) {
-    return encode_plan(plan_one(assembly, relations, result.contexts[static_cast<std::size_t>(jobs[j].part)], jobs[j], options));
+    const Job& job = jobs[j];
+    const auto k = static_cast<std::size_t>(job.part);
+    if (job.pick) return encode_picks(plan_picks(assembly, cell, job.part, result.grasps[k], options));
+    return encode_plan(plan_one(assembly, relations, cell, result.contexts[k], result.grasps[k], job, options));
   };
-  for (const std::string& plan : parallel::distribute(plans, tracked)) result.plans.push_back(decode_plan(plan));
+  const std::vector<std::string> outcomes = parallel::distribute(plans, tracked);
+  result.picks.resize(n);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (jobs[j].pick) result.picks[static_cast<std::size_t>(jobs[j].part)] = decode_picks(outcomes[j]);
+    else result.plans.push_back(decode_plan(outcomes[j]));
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  result.motion = motion_data(n, result.contexts, result.plans, grasps);
+  result.motion = motion_data(n, result.contexts, result.plans, result.grasps, result.picks, grasp_why);
+  for (std::size_t k = 0; k < n; ++k)
+    if (!result.motion.reasons[k].empty() && grasp_why[k].empty() && k != assembly.base_index())
+      result.warnings.push_back("part '" + assembly.parts[k].name + "': no motion set: " + result.motion.reasons[k]);
   return result;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-/// The report's Algorithm 2 (SPEC 5.8, 4.1-4.2): for every part, plan its assembly task into every
-/// subassembly of its context and check its grasps at every placement, and turn the results into
-/// the `motion` section of relations.json (feasible, sets, uncertainty; docs/formats.md).
+/// The report's Algorithm 2 (SPEC 5.8, 4.1-4.2): for every part, check its grasps in its tray and
+/// at every placement, plan its picking task with each usable grasp, its assembly task into every
+/// subassembly of its context and the transport to each assembly task's start, and turn the
+/// results into the `motion` section of relations.json (feasible, sets, uncertainty, reasons;
+/// docs/formats.md).
 ///
 /// Context: a part's contact neighbours and the parts whose boxes meet its insertion corridor
 /// (the part's box swept from its assembled pose to its pre-insertion pose, grown by a margin).
@@ -16,6 +18,7 @@
 
 #include "geometry/assembly.hpp"
 #include "motion/cell.hpp"
+#include "motion/grasps.hpp"
 #include "parallel/jobs.hpp"
 #include "relations/relation_set.hpp"
 
@@ -42,8 +45,10 @@ struct Algorithm2Options {
   long fallback_iterations = 2000;  ///< the fallback's expansions (its own budget: RRT-Connect's are cheap)
   int particles = 20;  ///< N (SPEC 5.5)
   double gamma = -1.0;  ///< CERRT weight; < 0: the task's (SPEC 5.8)
-  double eps_c = 0.0;  ///< grasp worlds' contact tolerance, mm; 0: each part's default (scenes.hpp)
-  std::uint64_t seed = 1;  ///< plan j uses a seed derived from this and (part, subassembly)
+  /// Contact tolerance of the grasp and task worlds, mm (SPEC 5.4: asm-motion passes the relations
+  /// tolerance); 0: each part's default (scenes.hpp).
+  double eps_c = 0.0;
+  std::uint64_t seed = 1;  ///< each task's seed is derived from this and (task, part, subassembly, grasp class)
   /// Keep every plan's asmplan.policy text (PlannedSubassembly::policy); `input` names the
   /// assembly file in their headers.
   bool keep_policies = false;
@@ -52,7 +57,21 @@ struct Algorithm2Options {
   std::function<void(std::size_t, std::size_t, double)> progress;
 };
 
-/// One planned assembly task: part into the subassembly `with` (a subset of its context).
+/// One planned picking or transport task of a part with one of its grasp classes (SPEC 5.8): the
+/// grasps of a part that the same parts block, represented by the best of them at the first
+/// placement where they occur (Algorithm2Result::grasps).
+struct PlannedToolTask {
+  int grasp = 0;          ///< the grasp class, index into Algorithm2Result::grasps[part]
+  bool solved = false;
+  std::string planner;    ///< the planner whose policy this is; "" when nothing was planned
+  double us = 1.0;        ///< SPEC 5.7 score when solved
+  std::string why;        ///< "" when solved, else one line saying what failed
+  std::string policy;       ///< asmplan.policy text (Algorithm2Options::keep_policies), else empty
+  std::string policy_file;  ///< its file name when `policy` is kept, else empty
+};
+
+/// One planned assembly task: part into the subassembly `with` (a subset of its context), and the
+/// transport of the part to that task's pre-insertion pose with each grasp class.
 struct PlannedSubassembly {
   int part = 0;
   std::vector<int> with;  ///< present parts, ascending
@@ -61,6 +80,18 @@ struct PlannedSubassembly {
   double us = 1.0;        ///< SPEC 5.7 score when solved
   std::string policy;     ///< asmplan.policy text (Algorithm2Options::keep_policies), else empty
   std::string policy_file;  ///< its file name (policy_file_name) when `policy` is kept, else empty
+  /// Per grasp class of the part: the transport from above the tray to this plan's start at the
+  /// class's placement, with `with` on the fixture. Planned only when the assembly is solved and
+  /// no present part blocks the grasp (else unsolved, `why` says so).
+  std::vector<PlannedToolTask> transports;
+};
+
+/// A usable grasp class of a part (SPEC 5.2): a grasp feasible in the part's tray and at its
+/// assembled pose at `detail.placement`, standing for all grasps that the same parts block there.
+struct GraspClass {
+  relations::PartMask blockers;  ///< the parts whose presence makes the grasp collide
+  Grasp grasp;
+  relations::MotionData::SetDetail detail;  ///< placement, tool, grasp; no policies
 };
 
 /// `<part>_<subassembly as hex mask>.json`: the policy file of one planned (part, subassembly).
@@ -70,6 +101,8 @@ struct Algorithm2Result {
   relations::MotionData motion;
   std::vector<std::vector<int>> contexts;  ///< per part, its context parts, ascending
   std::vector<PlannedSubassembly> plans;   ///< in (part, subset) order
+  std::vector<std::vector<GraspClass>> grasps;       ///< per part, its grasp classes
+  std::vector<std::vector<PlannedToolTask>> picks;   ///< per part, the picking task per grasp class
   std::vector<std::string> warnings;       ///< contexts cut to max_context, parts without a usable grasp
   double seconds = 0.0;                    ///< wall time of the planning
 };
@@ -90,23 +123,28 @@ std::vector<int> motion_context(const geometry::Assembly& assembly, const relati
 Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int part, const std::vector<int>& present);
 
 /**
- * Algorithm 2 over every part: grasps of every part at every placement (product_grasps, in the
- * complete product, whose obstacles say which parts block each grasp), the assembly task into
- * every subset of the part's context (TBB, per-plan seeds, results merged in (part, subset) order,
- * so the output does not depend on the thread count when `iterations` ends the plans), and the
- * motion section: motion set = (placement, grasp class, largest solved subassembly), feasible with
- * every part outside its blockers (the context parts it was not planned with and the parts its
- * grasp hits), described in set_details by its placement, tool, grasp and policy file. pick and transport are not planned (motion/tasks.hpp builds the assembly task
- * only) and score 1, the US of a contact-free motion (SPEC 5.7).
- * The plans are parallel::distribute jobs (issue 13): over the ranks of an MPI run, the most
- * expensive (most triangles present) first; `records` holds plans already done (a checkpoint,
- * indexed in (part, subset) order) and a hook for each new one. Collective under MPI.
+ * Algorithm 2 over every part (SPEC 5.8): grasps of every part in its tray and at every placement
+ * (product_grasps, in the complete product, whose obstacles say which parts block each grasp;
+ * only grasps feasible in the tray too form grasp classes), then as parallel jobs (TBB, per-task
+ * seeds, results merged in job order, so the output does not depend on the thread count when
+ * `iterations` ends the plans): per (part, subset of its context) the assembly task and, when it
+ * is solved, the transport to its start with each grasp class at the class's placement; per part
+ * the picking task with each grasp class. The motion section: motion set = (grasp class, solved
+ * assembly plan) whose pick and transport are solved, feasible with every part outside its
+ * blockers (the context parts it was not planned with and the parts its grasp hits), described
+ * in set_details by its placement, tool, grasp and policy files; per part the reason when it has
+ * no set; US per task (pick: the best grasp's; transport: per subassembly, the best grasp's).
+ * The jobs are parallel::distribute jobs (issue 13): over the ranks of an MPI run, the most
+ * expensive (most triangles present) first; `records` holds jobs already done (a checkpoint,
+ * indexed as the jobs: (part, subset) order, then one picking job per part) and a hook for each
+ * new one. Collective under MPI.
  * @pre relations describe `assembly` (same parts, same order).
  */
 Algorithm2Result run_algorithm2(const geometry::Assembly& assembly, const relations::RelationSet& relations,
                                 const Cell& cell, const Algorithm2Options& options, const parallel::Records& records = {});
 
-/// The number of plans run_algorithm2 makes (the job count of its checkpoint).
+/// The number of jobs run_algorithm2 runs (the job count of its checkpoint): the (part, subset)
+/// plans and one picking job per part.
 std::size_t algorithm2_plan_count(const geometry::Assembly& assembly, const relations::RelationSet& relations,
                                   const Algorithm2Options& options);
 

@@ -70,6 +70,8 @@ MovingBody holding_tool(const Cell& cell, const Grasp& grasp, const ShapePtr& pa
   return Gripper(cell.gripper).body(grasp.width, part, grasp.T_AG.inverse());
 }
 
+double task_eps_c(double eps_c, const geometry::Part& moving) { return eps_c > 0.0 ? eps_c : default_eps_c(moving); }
+
 void check_part(const geometry::Assembly& assembly, int part) {
   if (part < 0 || static_cast<std::size_t>(part) >= assembly.parts.size())
     throw std::invalid_argument("tool task: bad part index");
@@ -85,7 +87,8 @@ PlanningProblem pick_task(const geometry::Assembly& assembly, const Cell& cell, 
   const Tray& tray = tray_pose(cell, moving, T_WA);
   world.shapes = part_shapes(assembly);
   const std::vector<StaticBody> cell_static = cell_bodies(cell);
-  world.world = std::make_unique<CollisionWorld>(tray_scene(cell, cell_static, assembly, world.shapes), default_eps_c(moving));
+  world.world = std::make_unique<CollisionWorld>(tray_scene(cell, cell_static, assembly, world.shapes),
+                                               task_eps_c(options.eps_c, moving));
 
   PlanningProblem p;
   p.world = world.world.get();
@@ -110,14 +113,23 @@ PlanningProblem transport_task(const geometry::Assembly& assembly, const Cell& c
                                const std::vector<bool>& present, int placement, const AssemblyTaskOptions& assembly_options,
                                const ToolTaskOptions& options, TaskWorld& world) {
   check_part(assembly, part);
+  // The pre-insertion pose of the part in A: the assembly task's start (same subassembly, same rule).
+  TaskWorld assembly_world;
+  const Eigen::Isometry3d pre_insertion = assembly_task(assembly, part, present, assembly_options, assembly_world).start;
+  return transport_task_to(assembly, cell, part, grasp, present, placement, pre_insertion, options, world);
+}
+
+PlanningProblem transport_task_to(const geometry::Assembly& assembly, const Cell& cell, int part, const Grasp& grasp,
+                                  const std::vector<bool>& present, int placement, const Eigen::Isometry3d& pre_insertion,
+                                  const ToolTaskOptions& options, TaskWorld& world) {
+  check_part(assembly, part);
+  if (present.size() != assembly.parts.size() || present[static_cast<std::size_t>(part)])
+    throw std::invalid_argument("transport_task: `present` must flag every part and not the moving one");
   const geometry::Part& moving = assembly.parts[static_cast<std::size_t>(part)];
   const std::vector<Placement> fixture = placements(assembly.parts[assembly.base_index()], placement + 1);
   if (placement < 0 || static_cast<std::size_t>(placement) >= fixture.size())
     throw std::invalid_argument("transport_task: the base part has no placement " + std::to_string(placement));
   const Eigen::Isometry3d T_WA = cell.fixture.T_WX * fixture[static_cast<std::size_t>(placement)].T_X_A;
-  // The pre-insertion pose of the part in A: the assembly task's start (same subassembly, same rule).
-  TaskWorld assembly_world;
-  const Eigen::Isometry3d pre_insertion = assembly_task(assembly, part, present, assembly_options, assembly_world).start;
 
   Eigen::Isometry3d T_WA_tray;
   const Tray& tray = tray_pose(cell, moving, T_WA_tray);
@@ -127,7 +139,7 @@ PlanningProblem transport_task(const geometry::Assembly& assembly, const Cell& c
   bodies.erase(bodies.begin() + static_cast<std::ptrdiff_t>(cell_static.size()) + part);  // the part is in the tool
   const std::vector<StaticBody> on_fixture = fixture_scene(cell_static, world.shapes, present, T_WA);
   bodies.insert(bodies.end(), on_fixture.begin() + static_cast<std::ptrdiff_t>(cell_static.size()), on_fixture.end());
-  world.world = std::make_unique<CollisionWorld>(std::move(bodies), default_eps_c(moving));
+  world.world = std::make_unique<CollisionWorld>(std::move(bodies), task_eps_c(options.eps_c, moving));
 
   PlanningProblem p;
   p.world = world.world.get();
@@ -161,7 +173,7 @@ PlanningProblem assembly_task(const geometry::Assembly& assembly, int part, cons
     bodies.push_back({world.shapes[i], Eigen::Isometry3d::Identity()});
     box.extend(assembly.parts[i].bbox);
   }
-  world.world = std::make_unique<CollisionWorld>(std::move(bodies), default_eps_c(moving));
+  world.world = std::make_unique<CollisionWorld>(std::move(bodies), task_eps_c(options.eps_c, moving));
 
   PlanningProblem p;
   p.world = world.world.get();

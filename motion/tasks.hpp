@@ -19,6 +19,9 @@ struct AssemblyTaskOptions {
   double clearance = 5.0;  ///< pre-insertion: this far beyond where the part comes clear, mm
   double margin = 20.0;    ///< workspace: the box around subassembly and part path grown by this, mm
   double gamma = 0.95;     ///< gamma^a (SPEC 5.8)
+  /// Contact tolerance of the task's world, mm (SPEC 5.4: the relations tolerance, which
+  /// asm-motion passes); 0: default_eps_c of the moving part (scenes.hpp).
+  double eps_c = 0.0;
 };
 
 /// The shapes and world a task plans in; keep alive while planning (the problem points at it).
@@ -36,7 +39,7 @@ struct TaskWorld {
  * more; when the straight way out collides first, the start is where it does plus `clearance`,
  * which blocked_start reports), the
  * workspace the box around the present parts and both poses grown by `margin`, rho half the
- * part's bounding-box diagonal, eps_c the part's default (scenes.hpp).
+ * part's bounding-box diagonal, eps_c options.eps_c (else the part's default, scenes.hpp).
  * @throws std::invalid_argument when `part` is present too or out of range.
  */
 PlanningProblem assembly_task(const geometry::Assembly& assembly, int part, const std::vector<bool>& present,
@@ -49,6 +52,7 @@ struct ToolTaskOptions {
   double gamma_pick = 0.95, gamma_transport = 0.0;  ///< gamma^p, gamma^t (SPEC 5.8)
   /// The open gripper's pads: min(stroke, width + 2 this) apart (GraspOptions::open_clearance).
   double open_clearance = GraspOptions{}.open_clearance;
+  double eps_c = 0.0;  ///< as AssemblyTaskOptions::eps_c
 };
 
 /**
@@ -78,6 +82,12 @@ PlanningProblem pick_task(const geometry::Assembly& assembly, const Cell& cell, 
 PlanningProblem transport_task(const geometry::Assembly& assembly, const Cell& cell, int part, const Grasp& grasp,
                                const std::vector<bool>& present, int placement, const AssemblyTaskOptions& assembly_options,
                                const ToolTaskOptions& options, TaskWorld& world);
+
+/// The transport task as above, ending where the part is at `pre_insertion` (T_A, the start of
+/// the assembly task it leads to, which a caller that planned that task already has).
+PlanningProblem transport_task_to(const geometry::Assembly& assembly, const Cell& cell, int part, const Grasp& grasp,
+                                  const std::vector<bool>& present, int placement, const Eigen::Isometry3d& pre_insertion,
+                                  const ToolTaskOptions& options, TaskWorld& world);
 
 /// Whether the problem's start pose collides (the straight approach into the part's fit is
 /// blocked by a present part, assembly_task): no plan can begin there.

@@ -119,6 +119,9 @@ struct MotionData {
   struct AssemblyScore {
     PartMask with;
     double score = 1.0;
+    /// US(pi^t) of the transport to this assembly task's pre-insertion pose (SPEC 5.8; the best
+    /// grasp's); nothing when not given (then Scores::transport stands for it).
+    std::optional<double> transport;
   };
   /// Uncertainty scores US (eq. 4) per part: picking, transport, and assembly per subassembly.
   struct Scores {
@@ -136,9 +139,12 @@ struct MotionData {
     Eigen::Vector3d grasp_translation = Eigen::Vector3d::Zero();                ///< mm
     Eigen::Vector4d grasp_quaternion = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);    ///< w, x, y, z
     std::string policy;
+    std::string pick_policy, transport_policy;  ///< the picking and transport policy files ("" when none)
   };
   /// set_details[k][s] describes set_masks[k][s]; empty when not given.
   std::vector<std::vector<SetDetail>> set_details;
+  /// Per part, why it has no motion set (one line, "" when it has one); empty when not given.
+  std::vector<std::string> reasons;
 };
 
 /// How the contact tolerance was set (SPEC 3: one value per assembly, overridable).

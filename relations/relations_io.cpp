@@ -185,8 +185,9 @@ void read_header(const Reader& r, const json& doc, RelationSet& rs) {
   }
   if (const json* version = r.optional_member(doc, "version")) {
     const long long v = r.integer(*version, "version");
-    if (v != kRelationsVersion)
-      r.fail("version", "is " + std::to_string(v) + ", this reader understands version " + std::to_string(kRelationsVersion));
+    if (v < kRelationsOldestVersion || v > kRelationsVersion)
+      r.fail("version", "is " + std::to_string(v) + ", this reader understands versions " + std::to_string(kRelationsOldestVersion) +
+                            " to " + std::to_string(kRelationsVersion));
   }
   if (const json* unit = r.optional_member(doc, "unit")) rs.unit = r.string(*unit, "unit");
   if (const json* tolerance = r.optional_member(doc, "tolerance")) rs.tolerance = r.non_negative(*tolerance, "tolerance");
@@ -443,7 +444,7 @@ void read_set_details(const Reader& r, const json& details, MotionData& data) {
     for (std::size_t s = 0; s < details[k].size(); ++s) {
       const std::string sf = index_field(field, s);
       const json& e = details[k][s];
-      r.expect_object(e, sf, {"placement", "tool", "grasp", "policy"});
+      r.expect_object(e, sf, {"placement", "tool", "grasp", "policy", "pick_policy", "transport_policy"});
       MotionData::SetDetail d;
       d.placement = r.integer_in(r.member(e, sf, "placement"), sf + ".placement", 0, 1 << 20);
       d.tool = r.string(r.member(e, sf, "tool"), sf + ".tool");
@@ -458,6 +459,8 @@ void read_set_details(const Reader& r, const json& details, MotionData& data) {
       if (std::abs(d.grasp_quaternion.norm() - 1.0) > 1e-6) r.fail(sf + ".grasp.quaternion", "must have unit length");
       const json& policy = r.member(e, sf, "policy");
       if (!policy.is_null()) d.policy = r.string(policy, sf + ".policy");
+      for (const auto& [key, file] : {std::pair{"pick_policy", &d.pick_policy}, std::pair{"transport_policy", &d.transport_policy}})
+        if (const json* given = r.optional_member(e, key)) *file = r.string(*given, sf + "." + key);
       list.push_back(std::move(d));
     }
     data.set_details.push_back(std::move(list));
@@ -467,7 +470,7 @@ void read_set_details(const Reader& r, const json& details, MotionData& data) {
 void read_motion(const Reader& r, const json& doc, RelationSet& rs) {
   const json* motion = r.optional_member(doc, "motion");
   if (motion == nullptr) return;
-  r.expect_object(*motion, "motion", {"feasible", "sets", "uncertainty", "set_details"});
+  r.expect_object(*motion, "motion", {"feasible", "sets", "uncertainty", "set_details", "reasons"});
   const int n = rs.size();
   const auto parts = static_cast<std::size_t>(n);
   MotionData data;
@@ -496,17 +499,23 @@ void read_motion(const Reader& r, const json& doc, RelationSet& rs) {
       r.expect_array(assembly, field + ".assembly");
       for (std::size_t a = 0; a < assembly.size(); ++a) {
         const std::string af = index_field(field + ".assembly", a);
-        r.expect_object(assembly[a], af, {"with", "score"});
+        r.expect_object(assembly[a], af, {"with", "score", "transport"});
         MotionData::AssemblyScore score;
         score.with = r.mask(r.member(assembly[a], af, "with"), af + ".with", parts, "parts");
         if ((score.with[k / 64] >> (k % 64)) & 1U) r.fail(af + ".with", "contains the part itself");
         score.score = r.non_negative(r.member(assembly[a], af, "score"), af + ".score");
+        if (const json* transport = r.optional_member(assembly[a], "transport"))
+          score.transport = r.non_negative(*transport, af + ".transport");
         scores.assembly.push_back(std::move(score));
       }
       data.uncertainty.push_back(std::move(scores));
     }
   }
   if (const json* details = r.optional_member(*motion, "set_details")) read_set_details(r, *details, data);
+  if (const json* reasons = r.optional_member(*motion, "reasons")) {
+    r.expect_size(*reasons, "motion.reasons", parts, "one entry per part");
+    for (std::size_t k = 0; k < parts; ++k) data.reasons.push_back(r.string((*reasons)[k], index_field("motion.reasons", k)));
+  }
   rs.motion = std::move(data);
 }
 
@@ -575,6 +584,8 @@ json contact_json(const Contact& c) {
   return out;
 }
 
+json file_or_null(const std::string& file) { return file.empty() ? json(nullptr) : json(file); }
+
 json motion_json(const MotionData& m, std::size_t parts) {
   json out = json::object();
   if (m.feasible.size() != 0) out["feasible"] = matrix_json(m.feasible);
@@ -591,7 +602,11 @@ json motion_json(const MotionData& m, std::size_t parts) {
     json scores = json::array();
     for (const auto& s : m.uncertainty) {
       json assembly = json::array();
-      for (const auto& a : s.assembly) assembly.push_back({{"with", mask_to_hex(a.with, parts)}, {"score", a.score}});
+      for (const auto& a : s.assembly) {
+        json entry = {{"with", mask_to_hex(a.with, parts)}, {"score", a.score}};
+        if (a.transport) entry["transport"] = *a.transport;
+        assembly.push_back(std::move(entry));
+      }
       scores.push_back({{"pick", s.pick}, {"transport", s.transport}, {"assembly", std::move(assembly)}});
     }
     out["uncertainty"] = std::move(scores);
@@ -606,11 +621,14 @@ json motion_json(const MotionData& m, std::size_t parts) {
                         {"grasp", {{"translation", vec3_json(d.grasp_translation)},
                                    {"quaternion", json::array({d.grasp_quaternion[0], d.grasp_quaternion[1],
                                                                d.grasp_quaternion[2], d.grasp_quaternion[3]})}}},
-                        {"policy", d.policy.empty() ? json(nullptr) : json(d.policy)}});
+                        {"policy", file_or_null(d.policy)},
+                        {"pick_policy", file_or_null(d.pick_policy)},
+                        {"transport_policy", file_or_null(d.transport_policy)}});
       details.push_back(std::move(list));
     }
     out["set_details"] = std::move(details);
   }
+  if (!m.reasons.empty()) out["reasons"] = m.reasons;
   return out;
 }
 

@@ -80,6 +80,15 @@ std::vector<int> left_out_by_greedy_growth(const AssemblyProblem& problem) {
   return left;
 }
 
+/// Why part k has no motion set at all, as the motion section says (SPEC 5.8); "" when it has one
+/// or the section gives no reasons.
+std::string no_motion_set_reason(const AssemblyProblem& problem, int k) {
+  const auto& motion = problem.relations().motion;
+  if (!motion || motion->set_masks.empty() || motion->reasons.empty()) return "";
+  const auto part = static_cast<std::size_t>(k);
+  return motion->set_masks[part].empty() ? motion->reasons[part] : "";
+}
+
 }  // namespace
 
 AvailabilityReport analyse_availability(const AssemblyProblem& problem, const relations::PartGraph& graph) {
@@ -87,6 +96,9 @@ AvailabilityReport analyse_availability(const AssemblyProblem& problem, const re
   std::map<int, std::string> reasons;
   for (int part : unreachable_parts(graph, problem.base()))
     reasons.emplace(part, "not connected to the base in the contact graph (eq. 3)");
+  for (int k = 0; k < n; ++k)
+    if (const std::string why = no_motion_set_reason(problem, k); k != problem.base() && !why.empty())
+      reasons.emplace(k, "has no motion set (eq. 2): " + why);
   for (int k = 0; k < n; ++k)
     if (k != problem.base() && !reasons.contains(k) && !placeable_somewhere(problem, graph, k))
       reasons.emplace(k, "cannot be placed after any set of earlier parts (removal or motion blocked by the base or by every part it touches)");

@@ -63,6 +63,7 @@ Objectives::Objectives(const relations::RelationSet& rs)
       relations::PartMask context(static_cast<std::size_t>((parts_ + 63) / 64), 0);
       for (const auto& a : s.assembly) {
         assembly_max_ = std::max(assembly_max_, a.score);
+        transport_max_ = std::max(transport_max_, a.transport.value_or(0.0));
         for (std::size_t w = 0; w < context.size(); ++w) context[w] |= a.with[w];
       }
       context_.push_back(std::move(context));
@@ -105,16 +106,27 @@ double Objectives::efficiency(std::span<const int> order) const {
   return (changes + path) / 2.0;
 }
 
-double Objectives::assembly_uncertainty(int part, const PartSet& earlier) const {
+const relations::MotionData::AssemblyScore* Objectives::assembly_entry(int part, const PartSet& earlier) const {
   const auto& scores = scores_[static_cast<std::size_t>(part)];
   const auto& context = context_[static_cast<std::size_t>(part)];
   const auto words = earlier.words();
   for (const auto& a : scores.assembly) {
     bool match = true;
     for (std::size_t w = 0; w < context.size() && match; ++w) match = (words[w] & context[w]) == a.with[w];
-    if (match) return normalised(a.score, assembly_max_);
+    if (match) return &a;
   }
-  return 1.0;
+  return nullptr;
+}
+
+double Objectives::assembly_uncertainty(int part, const PartSet& earlier) const {
+  const auto* entry = assembly_entry(part, earlier);
+  return entry != nullptr ? normalised(entry->score, assembly_max_) : 1.0;
+}
+
+double Objectives::transport_uncertainty(int part, const PartSet& earlier) const {
+  const auto* entry = assembly_entry(part, earlier);
+  const double part_score = scores_[static_cast<std::size_t>(part)].transport;
+  return normalised(entry != nullptr ? entry->transport.value_or(part_score) : part_score, transport_max_);
 }
 
 double Objectives::uncertainty(std::span<const int> order) const {
@@ -122,7 +134,7 @@ double Objectives::uncertainty(std::span<const int> order) const {
   double sum = 0.0;
   for (const int k : order) {
     const auto& s = scores_[static_cast<std::size_t>(k)];
-    sum += normalised(s.pick, pick_max_) + normalised(s.transport, transport_max_) + assembly_uncertainty(k, earlier);
+    sum += normalised(s.pick, pick_max_) + transport_uncertainty(k, earlier) + assembly_uncertainty(k, earlier);
     earlier.insert(k);
   }
   return sum / (3.0 * parts_);

@@ -40,8 +40,15 @@ class Objectives {
   /// subassembly equals `earlier` restricted to the parts the part's entries mention; 1 (the
   /// worst) when the motion data has no entry for that subassembly (docs/formats.md).
   [[nodiscard]] double assembly_uncertainty(int part, const PartSet& earlier) const;
+  /// US(pi^t) of bringing `part` to its pre-insertion pose after exactly `earlier`, divided by
+  /// US^t_max: the matching assembly entry's transport score (SPEC 5.8: the transport ends at
+  /// that task's start), else the part's transport score.
+  [[nodiscard]] double transport_uncertainty(int part, const PartSet& earlier) const;
 
  private:
+  /// The assembly entry of `part` whose subassembly equals `earlier` within the part's context; null when none.
+  [[nodiscard]] const relations::MotionData::AssemblyScore* assembly_entry(int part, const PartSet& earlier) const;
+
   int parts_;
   relations::IntMatrix doc_;
   std::vector<int> label_;            // label id per part

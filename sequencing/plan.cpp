@@ -73,10 +73,11 @@ json grasp_json(const relations::MotionData::SetDetail& d) {
 }
 
 /// How the part at `position` of `order` is assembled (SPEC 4.1 eq. 2, 5.8): the first of its
-/// motion sets feasible with every earlier part, with its placement, tool, grasp and policy file
-/// when the motion section describes its sets; when none is, `set` null and `blocked_by` the
-/// earlier parts outside the set that leaves the fewest of them out (the culprits; every earlier
-/// part when the part has no set). null for the base and without motion sets.
+/// motion sets feasible with every earlier part, with its placement, tool, grasp and policy files
+/// (assembly, pick, transport) when the motion section describes its sets; when none is, `set`
+/// null and `blocked_by` the earlier parts outside the set that leaves the fewest of them out (the
+/// culprits; every earlier part when the part has no set, and then `why`, the motion section's
+/// reason, when it gives one). null for the base and without motion sets.
 json step_motion_json(const AssemblyProblem& problem, const Order& order, std::size_t position) {
   const auto& motion = problem.relations().motion;
   if (position == 0 || !motion || motion->set_masks.empty()) return nullptr;
@@ -95,6 +96,8 @@ json step_motion_json(const AssemblyProblem& problem, const Order& order, std::s
         out["tool"] = d.tool;
         out["grasp"] = grasp_json(d);
         out["policy"] = d.policy.empty() ? json(nullptr) : json(d.policy);
+        out["pick_policy"] = d.pick_policy.empty() ? json(nullptr) : json(d.pick_policy);
+        out["transport_policy"] = d.transport_policy.empty() ? json(nullptr) : json(d.transport_policy);
       }
       return out;
     }
@@ -103,7 +106,9 @@ json step_motion_json(const AssemblyProblem& problem, const Order& order, std::s
   if (sets.empty()) best_missing.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(position));
   json blocked = json::array();
   for (int i : best_missing) blocked.push_back(name_of(problem, i));
-  return {{"set", nullptr}, {"blocked_by", std::move(blocked)}};
+  json out = {{"set", nullptr}, {"blocked_by", std::move(blocked)}};
+  if (sets.empty() && !motion->reasons.empty()) out["why"] = motion->reasons[k];
+  return out;
 }
 
 }  // namespace

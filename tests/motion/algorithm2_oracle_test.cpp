@@ -15,11 +15,13 @@
 namespace asmplan::motion {
 namespace {
 
-/// B the base plate; P a block under the cap C, which rests on the post Q; R a block aside.
+/// B the base plate; P a block under the cap C, which rests on the post Q; R a block aside. C is
+/// 30 mm thick: the gripper's 40 mm pads, centred on the contacts, pinch a thinner plate lying in
+/// its tray only by reaching into the tray floor (SPEC 5.8: the grasp must be feasible at pick).
 geometry::Assembly capped_product() {
   geometry::Assembly a;
   a.parts = {testing::box_part("B", {-50, -50, -10}, {50, 50, 0}), testing::box_part("P", {-10, -10, 0}, {10, 10, 20}),
-             testing::box_part("Q", {20, -10, 0}, {30, 10, 40}), testing::box_part("C", {-30, -20, 40}, {30, 20, 50}),
+             testing::box_part("Q", {20, -10, 0}, {30, 10, 40}), testing::box_part("C", {-30, -20, 40}, {30, 20, 70}),
              testing::box_part("R", {-45, -10, 0}, {-30, 10, 15})};
   a.parts[0].is_base = true;
   return a;
@@ -30,7 +32,8 @@ constexpr int kB = 0;
 TEST(Algorithm2Oracle, TrialsFindTheEnumeratedBestOrderWithThreeObjectives) {
   const geometry::Assembly assembly = capped_product();
   relations::RelationSet rs = relations::analyze(assembly, {});
-  rs.motion = run_algorithm2(assembly, rs, default_cell(assembly), testing::quick_options(2)).motion;
+  const Algorithm2Result r = run_algorithm2(assembly, rs, default_cell(assembly), testing::quick_options(2));
+  rs.motion = r.motion;
 
   const sequencing::AssemblyProblem problem(
       rs, {sequencing::Feasibility::strict,
@@ -50,8 +53,13 @@ TEST(Algorithm2Oracle, TrialsFindTheEnumeratedBestOrderWithThreeObjectives) {
   } while (std::next_permutation(rest.begin(), rest.end()));
   ASSERT_LE(best.violation, 0.0);
   // C touches only Q (eq. 3: Q first) and P slides in sideways under C (its removal directions),
-  // so motion rules out nothing more: half of the 24 orders.
-  EXPECT_EQ(available, 12);
+  // but every grasp of P, Q and R that also fits its tray (SPEC 5.8) meets the cap once it is in
+  // place: their grasp classes are blocked by C alone, so C comes last, after the 3! orders of P, Q, R.
+  for (int k : {1, 2, 4}) {
+    ASSERT_EQ(r.grasps[static_cast<std::size_t>(k)].size(), 1u) << k;
+    EXPECT_EQ(r.grasps[static_cast<std::size_t>(k)].front().blockers, (relations::PartMask{1u << 3})) << k;
+  }
+  EXPECT_EQ(available, 6);
 
   sequencing::TrialOptions trials;
   trials.trials = 8;

@@ -10,6 +10,8 @@
 #include "datasets/csg.hpp"
 #include "motion/algorithm2.hpp"
 #include "relations/relations_io.hpp"
+#include "relations/part_graph.hpp"
+#include "sequencing/availability.hpp"
 #include "sequencing/plan.hpp"
 #include "algorithm2_fixtures.hpp"
 #include "world_fixtures.hpp"
@@ -26,7 +28,7 @@ struct CappedBlock {
     base.mesh = datasets::difference(base.mesh, {geometry::box({-11, -11, -18}, {11, 11, 1})});
     base.mass = geometry::mass_properties(base.mesh);
     assembly.parts = {base, testing::box_part("P", {-10, -10, -18}, {10, 10, 22}),
-                      testing::box_part("C", {-30, -30, 32}, {30, 30, 42})};
+                      testing::box_part("C", {-30, -30, 32}, {30, 30, 72})};
     assembly.parts[0].is_base = true;
     for (int i = 0; i < 3; ++i)
       relations.parts.push_back({i, assembly.parts[static_cast<std::size_t>(i)].name, "graspable", i == 0, {}, 0.0});
@@ -64,9 +66,28 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
   EXPECT_TRUE(testing::placeable(r.motion, P, {B}));
   EXPECT_FALSE(testing::placeable(r.motion, P, {B, C}));  // X^mf (strict eq. 2) forbids B, C, P
   EXPECT_TRUE(testing::placeable(r.motion, C, {B, P}));
-  // Pairwise each earlier part alone is fine (P into {C} alone was solved).
-  EXPECT_EQ(r.motion.feasible(C, P), 1);
+  // P into {C} alone is solved, but every grasp of P that also fits its tray hits the cap at the
+  // assembled pose (SPEC 5.2: the tray check drops the rest), so its transport into {C} is not
+  // planned and not even pairwise may C precede P.
+  ASSERT_FALSE(r.grasps[P].empty());
+  for (const GraspClass& g : r.grasps[P]) EXPECT_TRUE(g.blockers[0] >> C & 1U);
+  EXPECT_EQ(plan_of(r, P, {C}).transports.front().why, "transport: a present part blocks the grasp");
+  EXPECT_EQ(r.motion.feasible(C, P), 0);
   EXPECT_EQ(r.motion.feasible(B, P), 1);
+  // Picking and transport (SPEC 5.8) planned per grasp class: RRT-Connect solves them in the
+  // open cell; every part has a set, so no reasons.
+  for (int k : {P, C}) {
+    ASSERT_EQ(r.picks[static_cast<std::size_t>(k)].size(), r.grasps[static_cast<std::size_t>(k)].size());
+    EXPECT_TRUE(r.picks[static_cast<std::size_t>(k)].front().solved) << r.picks[static_cast<std::size_t>(k)].front().why;
+    EXPECT_EQ(r.motion.reasons[static_cast<std::size_t>(k)], "");
+  }
+  EXPECT_TRUE(plan_of(r, P, {B}).transports.front().solved) << plan_of(r, P, {B}).transports.front().why;
+  EXPECT_TRUE(plan_of(r, C, {}).transports.front().solved) << plan_of(r, C, {}).transports.front().why;
+  // RRT-family plans score 1 (SPEC 5.7) in every task; P into {B} has a transport score.
+  EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].pick, 1.0);
+  EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].transport, 1.0);
+  EXPECT_EQ(r.motion.uncertainty[P].assembly[1].transport, std::optional<double>(1.0));
+  EXPECT_FALSE(r.motion.uncertainty[P].assembly[2].transport);  // into {C}: no transport solved
   // Uncertainty entries: one per solved plan in subset order, RRT-family plans score US = 1
   // (SPEC 5.7). P: {}, {B}, {C}; {B, C} failed.
   ASSERT_EQ(r.motion.uncertainty[P].assembly.size(), 3u);
@@ -112,6 +133,84 @@ TEST(Algorithm2, ThePlanSaysWhichMotionSetEachStepUsesAndWhatBlocksOne) {
   EXPECT_EQ(bad[2]["violates"], nlohmann::json::array({"motion"}));
   EXPECT_TRUE(bad[2]["motion"]["set"].is_null());
   EXPECT_EQ(bad[2]["motion"]["blocked_by"], nlohmann::json::array({"C"}));
+}
+
+TEST(Algorithm2, APartWhoseTrayTheArmCannotReachHasNoMotionSetAndThePlanSaysWhy) {
+  // P's tray moved 5 m away from the arm: no grasp of P is feasible at pick (SPEC 5.8: the arm
+  // reaches the grasp at pick), so P has no motion set whatever is present, the section says
+  // why, and so do the plan's step and culprits.
+  const CappedBlock product;
+  Cell cell = default_cell(product.assembly);
+  const int tray = cell.tray_of("P");
+  ASSERT_GE(tray, 0);
+  ASSERT_NE(tray, cell.tray_of("C"));
+  cell.trays[static_cast<std::size_t>(tray)].T_WT.translation().x() += 5000.0;
+  const Algorithm2Result r = run_algorithm2(product.assembly, product.relations, cell, testing::quick_options(2));
+  EXPECT_TRUE(r.grasps[P].empty());
+  EXPECT_TRUE(r.picks[P].empty());
+  EXPECT_TRUE(r.motion.set_masks[P].empty());
+  EXPECT_EQ(r.motion.feasible.col(P).sum(), 0);
+  const std::string& why = r.motion.reasons[P];
+  EXPECT_EQ(why.rfind("no grasp usable at a placement is feasible in its tray (of ", 0), 0u) << why;
+  EXPECT_EQ(why.find(" 0 out of the arm's reach"), std::string::npos) << why;  // the arm misses some
+  EXPECT_FALSE(r.motion.set_masks[C].empty());  // C's tray is where it was
+  EXPECT_EQ(r.motion.reasons[C], "");
+  EXPECT_NE(std::find(r.warnings.begin(), r.warnings.end(), "part 'P': " + why), r.warnings.end());
+
+  relations::RelationSet rs = product.relations;
+  rs.motion = r.motion;
+  rs = relations::relations_from_json(relations::to_json(rs), "relations.json");  // the reasons survive the file
+  const sequencing::AssemblyProblem problem(rs, {sequencing::Feasibility::strict, {sequencing::ObjectiveKind::difficulty}});
+  const nlohmann::json steps = sequencing::plan_steps_json(problem, {B, P, C});
+  EXPECT_EQ(steps[1]["violates"], nlohmann::json::array({"motion"}));
+  EXPECT_TRUE(steps[1]["motion"]["set"].is_null());
+  EXPECT_EQ(steps[1]["motion"]["blocked_by"], nlohmann::json::array({"B"}));
+  EXPECT_EQ(steps[1]["motion"]["why"], why);
+  const sequencing::AvailabilityReport report = sequencing::analyse_availability(problem, relations::build_part_graph(rs));
+  EXPECT_EQ(report.exists, std::optional<bool>(false));
+  ASSERT_FALSE(report.culprits.empty());
+  EXPECT_EQ(report.culprits.front().part, P);
+  EXPECT_EQ(report.culprits.front().reason, "has no motion set (eq. 2): " + why);
+}
+
+/// A 30 mm block P on a 100 mm plate B: P's assembly task starts `engagement + 5` mm up, the
+/// engagement the first multiple of 0.5 mm at which P's gap to B's top (the lift itself) reaches
+/// the slack 2 sigma_0 + 2 sigma_0,angle rho + eps_c (motion/tasks.cpp).
+struct BlockOnPlate {
+  geometry::Assembly assembly;
+  relations::RelationSet relations;
+  BlockOnPlate() {
+    assembly.parts = {testing::box_part("B", {-50, -50, -10}, {50, 50, 0}), testing::box_part("P", {-15, -15, 0}, {15, 15, 30})};
+    assembly.parts[0].is_base = true;
+    for (int i = 0; i < 2; ++i)
+      relations.parts.push_back({i, assembly.parts[static_cast<std::size_t>(i)].name, "graspable", i == 0, {}, 0.0});
+    relations.contact = relations::IntMatrix::Ones(2, 2);
+    relations.free = relations::IntMatrix::Ones(2, 2);
+    relations.doc = relations::IntMatrix::Zero(2, 2);
+  }
+};
+
+/// The z of the first pose of P's assembly plan into {B} (its start), from the kept policy file.
+double assembly_start_z(const Algorithm2Result& r) {
+  for (const PlannedSubassembly& p : r.plans)
+    if (p.part == 1 && p.with == std::vector<int>{0})
+      return nlohmann::json::parse(p.policy)["mean_path"].front()["translation"][2].get<double>();
+  throw std::logic_error("no plan of P into {B}");
+}
+
+TEST(Algorithm2, TheTasksUseTheGivenContactToleranceAsEpsC) {
+  // SPEC 5.4: eps_c defaults to the relations tolerance (asm-motion data passes it). rho = 15
+  // sqrt(3) = 25.98 mm, so the slack is 1 + 0.4534 + eps_c. With eps_c = 0.6 mm (a relations
+  // tolerance) it is 2.053: clear at 2.5 mm, start 7.5 mm up. With the per-part fallback, 0.5 %
+  // of P's diagonal (0.26 mm), it is 1.713: clear at 2.0 mm, start 7.0 mm up.
+  const BlockOnPlate product;
+  const Cell cell = default_cell(product.assembly);
+  Algorithm2Options options = testing::quick_options(2);
+  options.keep_policies = true;
+  options.eps_c = 0.6;
+  EXPECT_NEAR(assembly_start_z(run_algorithm2(product.assembly, product.relations, cell, options)), 7.5, 1e-9);
+  options.eps_c = 0.0;
+  EXPECT_NEAR(assembly_start_z(run_algorithm2(product.assembly, product.relations, cell, options)), 7.0, 1e-9);
 }
 
 TEST(Algorithm2, TheSameSeedGivesTheSameSectionOnOneAndTwoThreads) {

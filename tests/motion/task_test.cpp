@@ -121,6 +121,30 @@ void expect_same_pose(const Isometry3d& a, const Isometry3d& b) {
   EXPECT_LT((a.linear() - b.linear()).norm(), 1e-9);
 }
 
+TEST(AssemblyTask, EpsCIsTheGivenToleranceElseThePartsDefault) {
+  // SPEC 5.4. P (30 mm cube) on B: rho = 15 sqrt(3), slack = 1 + 2 (0.5 deg) rho + eps_c; the gap
+  // at lift d is d. eps_c 0.6: slack 2.053, clear at 2.5, start 7.5. Default (0.5 % of P's
+  // 51.96 mm diagonal, 0.26): slack 1.713, clear at 2.0, start 7.0.
+  const geometry::Assembly a = block_on_plate();
+  AssemblyTaskOptions given;
+  given.eps_c = 0.6;
+  TaskWorld w0, w1;
+  const PlanningProblem with_tolerance = assembly_task(a, 1, {true, false}, given, w0);
+  EXPECT_DOUBLE_EQ(with_tolerance.world->eps_c(), 0.6);
+  EXPECT_NEAR(with_tolerance.start.translation().z(), 7.5, 1e-9);
+  const PlanningProblem by_default = assembly_task(a, 1, {true, false}, {}, w1);
+  EXPECT_DOUBLE_EQ(by_default.world->eps_c(), 0.005 * std::sqrt(3.0) * 30.0);
+  EXPECT_NEAR(by_default.start.translation().z(), 7.0, 1e-9);
+  // The tool tasks' worlds take it too.
+  const Cell cell = default_cell(a);
+  const Grasp grasp = tray_grasp(a, cell);
+  ToolTaskOptions tool;
+  tool.eps_c = 0.6;
+  TaskWorld w2, w3;
+  EXPECT_DOUBLE_EQ(pick_task(a, cell, 1, grasp, tool, w2).world->eps_c(), 0.6);
+  EXPECT_DOUBLE_EQ(transport_task(a, cell, 1, grasp, {true, false}, 0, given, tool, w3).world->eps_c(), 0.6);
+}
+
 TEST(PickTask, TheOpenGripperFromFiftyMillimetresBackOntoTheGraspInTheTray) {
   const geometry::Assembly a = block_on_plate();
   const Cell cell = default_cell(a);

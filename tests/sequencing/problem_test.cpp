@@ -6,6 +6,7 @@
 
 #include "geometry/errors.hpp"
 #include "sequencing/problem.hpp"
+#include "reference_evaluator.hpp"
 #include "seq_fixtures.hpp"
 
 namespace asmplan::sequencing {
@@ -128,6 +129,26 @@ TEST(Objectives, UncertaintyLooksUpTheSubassemblyOfEachStep) {
   EXPECT_DOUBLE_EQ(f.uncertainty(Order{0, 1, 2, 3, 4}), (2.25 + 4.0 + 1.0) / 15.0);
   // (0,4,3,2,1): 1, s2|{0} 8, s1|{} no entry -> 1 (worst), b|{0} 3, a|{0,2} 4 -> 1/8 + 1 + 1 + 3/8 + 4/8.
   EXPECT_DOUBLE_EQ(f.uncertainty(Order{0, 4, 3, 2, 1}), (2.25 + 4.0 + 3.0) / 15.0);
+}
+
+TEST(Objectives, UncertaintyTakesTheTransportOfTheSubassemblysEntry) {
+  // SPEC 5.8: the transport ends at the assembly task's pre-insertion pose, so its score is per
+  // subassembly entry (relations.json v2) when given, else the part's. a|{0}: transport 3;
+  // s2|{0,3}: transport 2; every other entry has none. transport_max = max(0, 1, 1, 1, 1, 3, 2) = 3.
+  relations::RelationSet rs = testing::small_product(true);
+  rs.motion->uncertainty[1].assembly[0].transport = 3.0;
+  rs.motion->uncertainty[4].assembly[0].transport = 2.0;
+  const AssemblyProblem p(rs, {Feasibility::pairwise, {ObjectiveKind::uncertainty}});
+  const auto& f = p.objective_functions();
+  // pick / 4: 9/4 in all; assembly / 8 as in UncertaintyLooksUpTheSubassemblyOfEachStep.
+  // (0,2,1,3,4) transport: 0 (base's 0), b|{0} 1, a|{0,2} 1, s1|{2} 1, s2|{0,3} 2 -> 5/3.
+  EXPECT_DOUBLE_EQ(f.uncertainty(Order{0, 2, 1, 3, 4}), (2.25 + 5.0 / 3.0 + 1.5) / 15.0);
+  // (0,1,2,3,4): 0, a|{0} 3, b|{0,1} 1, s1 1, s2|{0,3} 2 -> 7/3.
+  EXPECT_DOUBLE_EQ(f.uncertainty(Order{0, 1, 2, 3, 4}), (2.25 + 7.0 / 3.0 + 1.0) / 15.0);
+  // (0,4,3,2,1): 0, s2|{0} 1, s1|{} no entry: the part's 1, b|{0} 1, a|{0,2} 1 -> 4/3.
+  EXPECT_DOUBLE_EQ(f.uncertainty(Order{0, 4, 3, 2, 1}), (2.25 + 4.0 / 3.0 + 3.0) / 15.0);
+  // The reference evaluator (written apart from Objectives) agrees.
+  EXPECT_DOUBLE_EQ(testing::reference_uncertainty(rs, {0, 1, 2, 3, 4}), (2.25 + 7.0 / 3.0 + 1.0) / 15.0);
 }
 
 TEST(Objectives, ParseObjectives) {

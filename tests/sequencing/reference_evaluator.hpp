@@ -122,21 +122,25 @@ inline double reference_efficiency(const relations::RelationSet& rs, const std::
 /// SPEC 4.2 eq. 5 with the lookup and normalisation of docs/formats.md: f_u = sum over the N steps
 /// of (pick / pick_max + transport / transport_max + assembly / assembly_max) / 3N, the assembly
 /// score from the entry whose `with` equals the earlier parts within the part's context (the union
-/// of its entries' `with`), 1 when there is none; x / 0 counts as 0.
+/// of its entries' `with`), 1 when there is none; the transport score that entry's `transport`
+/// when it has one, else the part's; transport_max over both kinds; x / 0 counts as 0.
 inline double reference_uncertainty(const relations::RelationSet& rs, const std::vector<int>& order) {
   const auto& scores = rs.motion.value().uncertainty;
   double pick_max = 0.0, transport_max = 0.0, assembly_max = 0.0;
   for (const auto& s : scores) {
     pick_max = std::max(pick_max, s.pick);
     transport_max = std::max(transport_max, s.transport);
-    for (const auto& a : s.assembly) assembly_max = std::max(assembly_max, a.score);
+    for (const auto& a : s.assembly) {
+      assembly_max = std::max(assembly_max, a.score);
+      if (a.transport) transport_max = std::max(transport_max, *a.transport);
+    }
   }
   const auto ratio = [](double score, double max) { return max > 0.0 ? score / max : 0.0; };
   const int parts = rs.size();
   double sum = 0.0;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const auto& s = scores[static_cast<std::size_t>(order[k])];
-    double assembly = 1.0;
+    double assembly = 1.0, transport = s.transport;
     for (const auto& entry : s.assembly) {
       bool equal = true;
       for (int p = 0; p < parts && equal; ++p) {
@@ -149,10 +153,11 @@ inline double reference_uncertainty(const relations::RelationSet& rs, const std:
       }
       if (equal) {
         assembly = ratio(entry.score, assembly_max);
+        if (entry.transport) transport = *entry.transport;
         break;
       }
     }
-    sum += ratio(s.pick, pick_max) + ratio(s.transport, transport_max) + assembly;
+    sum += ratio(s.pick, pick_max) + ratio(transport, transport_max) + assembly;
   }
   return sum / (3.0 * parts);
 }

@@ -21,6 +21,8 @@ using nlohmann::json;
 /// The five-part fixture with every optional section filled.
 RelationSet full_product() {
   RelationSet rs = sequencing::testing::small_product(true);
+  rs.motion->uncertainty[4].assembly[0].transport = 0.5;
+  rs.motion->reasons = {"", "", "", "", "picking failed with every grasp (first: pick: not solved by rrtconnect)"};
   rs.unit = "mm";
   rs.tolerance = 0.05;
   rs.method = DocMethod::kinematic;
@@ -85,7 +87,7 @@ TEST(RelationsIo, RoundTripKeepsEverything) {
   const RelationSet rs = full_product();
   const json doc = to_json(rs);
   EXPECT_EQ(doc["format"], "asmplan.relations");
-  EXPECT_EQ(doc["version"], 1);
+  EXPECT_EQ(doc["version"], 2);
   EXPECT_EQ(doc["motions"].size(), 12U);
   const RelationSet back = relations_from_json(doc, "round-trip");
   ASSERT_EQ(back.size(), 5);
@@ -125,6 +127,9 @@ TEST(RelationsIo, RoundTripKeepsEverything) {
   ASSERT_EQ(back.motion->uncertainty[4].assembly.size(), 2U);
   EXPECT_EQ(back.motion->uncertainty[4].assembly[1].with, sequencing::testing::mask_of({0}));
   EXPECT_DOUBLE_EQ(back.motion->uncertainty[4].assembly[1].score, 8.0);
+  EXPECT_EQ(back.motion->uncertainty[4].assembly[0].transport, std::optional<double>(0.5));
+  EXPECT_FALSE(back.motion->uncertainty[4].assembly[1].transport);
+  EXPECT_EQ(back.motion->reasons, rs.motion->reasons);
   ASSERT_EQ(back.findings.size(), 1U);
   EXPECT_EQ(back.findings[0].kind, "interference");
   EXPECT_EQ(to_json(back), doc);
@@ -207,7 +212,8 @@ TEST(RelationsIo, BadInputNamesTheField) {
   };
   EXPECT_EQ(with([](json& d) { d["format"] = "asmplan.plan"; }),
             "in.json: format is \"asmplan.plan\", expected \"asmplan.relations\"");
-  EXPECT_EQ(with([](json& d) { d["version"] = 2; }), "in.json: version is 2, this reader understands version 1");
+  EXPECT_EQ(with([](json& d) { d["version"] = 3; }), "in.json: version is 3, this reader understands versions 1 to 2");
+  EXPECT_EQ(with([](json& d) { d["version"] = 0; }), "in.json: version is 0, this reader understands versions 1 to 2");
   EXPECT_EQ(with([](json& d) { d.erase("matrices"); }), "in.json: matrices is missing");
   EXPECT_EQ(with([](json& d) { d["matrices"].erase("free"); }), "in.json: matrices.free is missing");
   EXPECT_EQ(with([](json& d) { d["matrices"]["doc"].erase(2); }),
@@ -267,6 +273,22 @@ TEST(RelationsIo, BadOptionalSectionsNameTheField) {
             "in.json: motion.sets has 4 entries, expected 5 (one list of motion sets per part)");
   EXPECT_EQ(with([](json& d) { d["motion"]["uncertainty"][0]["pick"] = -1; }),
             "in.json: motion.uncertainty[0].pick must not be negative, got -1");
+  EXPECT_EQ(with([](json& d) { d["motion"]["uncertainty"][4]["assembly"][0]["transport"] = -2; }),
+            "in.json: motion.uncertainty[4].assembly[0].transport must not be negative, got -2");
+  EXPECT_EQ(with([](json& d) { d["motion"]["reasons"].erase(0); }),
+            "in.json: motion.reasons has 4 entries, expected 5 (one entry per part)");
+}
+
+TEST(RelationsIo, AVersionOneMotionSectionReadsAsBefore) {
+  // A v1 file has no per-entry transport, set-detail pick/transport policies or reasons.
+  json doc = to_json(full_product());
+  doc["version"] = 1;
+  doc["motion"].erase("reasons");
+  doc["motion"]["uncertainty"][4]["assembly"][0].erase("transport");
+  const RelationSet back = relations_from_json(doc, "v1");
+  ASSERT_TRUE(back.motion);
+  EXPECT_FALSE(back.motion->uncertainty[4].assembly[0].transport);
+  EXPECT_TRUE(back.motion->reasons.empty());
 }
 
 TEST(RelationsIo, CsvHasPartNamesAsHeaders) {

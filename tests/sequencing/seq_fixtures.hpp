@@ -63,7 +63,7 @@ inline relations::RelationSet small_product(bool motion = false) {
       relations::MotionData::Scores s;
       s.pick = pick[k];
       s.transport = transport[k];
-      for (const auto& [with, score] : assembly[static_cast<std::size_t>(k)]) s.assembly.push_back({with, score});
+      for (const auto& [with, score] : assembly[static_cast<std::size_t>(k)]) s.assembly.push_back({with, score, std::nullopt});
       m.uncertainty.push_back(s);
     }
     rs.motion = m;
