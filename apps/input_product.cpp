@@ -143,6 +143,7 @@ void write_arm(ByteWriter& out, const motion::ArmDescription& arm) {
   }
   out.f64(arm.flange_d);
   out.text(arm.urdf.string());
+  out.text(arm.urdf_xml);
   out.text(arm.base_link);
   out.text(arm.tip_link);
   out.dense(arm.T_W_B.matrix());
@@ -161,6 +162,7 @@ motion::ArmDescription read_arm(ByteReader& in) {
   }
   arm.flange_d = in.f64();
   arm.urdf = in.text();
+  arm.urdf_xml = in.text();
   arm.base_link = in.text();
   arm.tip_link = in.text();
   in.dense(arm.T_W_B.matrix());

@@ -181,7 +181,7 @@ SerialChain chain_of(const ArmDescription& description) {
     case ArmDescription::Model::dh:
       return dh_chain(description.dh, description.flange_d);
     case ArmDescription::Model::urdf:
-      return urdf_chain(description.urdf, description.base_link, description.tip_link);
+      return urdf_chain_from_xml(description.urdf_xml, description.urdf, description.base_link, description.tip_link);
     case ArmDescription::Model::panda:
       break;
   }

@@ -141,6 +141,7 @@ struct ArmDescription {
   std::vector<DhRow> dh;                 ///< Model::dh: the table, base to tip
   double flange_d = 0.0;                 ///< Model::dh: mm after the last frame
   std::filesystem::path urdf;            ///< Model::urdf: the file (lengths in metres, URDF)
+  std::string urdf_xml;                  ///< Model::urdf: its text, read with the cell (read_urdf)
   std::string base_link;                 ///< Model::urdf: the chain's first link (frame B)
   std::string tip_link;                  ///< Model::urdf: the chain's last link (frame F)
   Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();

@@ -9,6 +9,7 @@
 #include "geometry/json_fields.hpp"
 #include "geometry/units.hpp"
 #include "motion/cell.hpp"
+#include "motion/urdf_arm.hpp"
 
 namespace asmplan::motion {
 
@@ -191,6 +192,11 @@ ArmDescription read_arm(const json& root, const Reader& r) {
     arm.urdf = file.is_absolute() ? file : r.errors.file().parent_path() / file;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(arm.urdf, ec)) r.errors.fail("arm.urdf", "no such file " + arm.urdf.string());
+    try {
+      arm.urdf_xml = read_urdf(arm.urdf);
+    } catch (const ArmError& error) {
+      r.errors.fail("arm.urdf", error.what());
+    }
     arm.base_link = geometry::string_field(geometry::required(a, "base_link", "arm.base_link", r.errors), "arm.base_link", r.errors);
     arm.tip_link = geometry::string_field(geometry::required(a, "tip_link", "arm.tip_link", r.errors), "arm.tip_link", r.errors);
   } else if (model == "dh") {

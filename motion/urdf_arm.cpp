@@ -26,16 +26,7 @@ class CapturedLog : public console_bridge::OutputHandler {
   std::string first_error;
 };
 
-std::string read_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ArmError(file.string() + ": cannot read the URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-urdf::ModelInterfaceSharedPtr parse(const std::filesystem::path& file) {
-  const std::string xml = read_file(file);
+urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::filesystem::path& file) {
   // console_bridge's handler is process-wide: one parse at a time.
   static std::mutex mutex;
   const std::lock_guard lock(mutex);
@@ -109,9 +100,22 @@ ArmJoint movable_joint(const urdf::Joint& joint, const std::filesystem::path& fi
 
 }  // namespace
 
+std::string read_urdf(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ArmError(file.string() + ": cannot read the URDF file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 SerialChain urdf_chain(const std::filesystem::path& file, const std::string& base_link,
                        const std::string& tip_link) {
-  const urdf::ModelInterfaceSharedPtr model = parse(file);
+  return urdf_chain_from_xml(read_urdf(file), file, base_link, tip_link);
+}
+
+SerialChain urdf_chain_from_xml(const std::string& xml, const std::filesystem::path& file, const std::string& base_link,
+                                const std::string& tip_link) {
+  const urdf::ModelInterfaceSharedPtr model = parse(xml, file);
   std::vector<ArmJoint> joints;
   Eigen::Isometry3d fixed = Eigen::Isometry3d::Identity();  // fixed joints since the last movable one
   for (const urdf::JointConstSharedPtr& joint : joints_between(*model, file, base_link, tip_link)) {

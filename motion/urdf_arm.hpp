@@ -22,4 +22,12 @@ namespace asmplan::motion {
 SerialChain urdf_chain(const std::filesystem::path& file, const std::string& base_link,
                        const std::string& tip_link);
 
+/// urdf_chain of a URDF text already read (from `file`, which the messages name): a cell read on
+/// MPI rank 0 carries its arm's URDF text to the other ranks (ArmDescription::urdf_xml).
+SerialChain urdf_chain_from_xml(const std::string& xml, const std::filesystem::path& file, const std::string& base_link,
+                                const std::string& tip_link);
+
+/// The text of a URDF file. @throws ArmError naming the file when it cannot be read.
+std::string read_urdf(const std::filesystem::path& file);
+
 }  // namespace asmplan::motion

@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 using asmplan::cli_testing::quoted;
 using asmplan::cli_testing::Result;
 using asmplan::cli_testing::slurp;
+using asmplan::cli_testing::same_text;
 using ::testing::HasSubstr;
 
 /// Job index -> how many records of it the checkpoint holds (the header line excluded).
@@ -74,7 +75,7 @@ class CheckpointKill : public asmplan::cli_testing::CliHarness {
     const Result last = run(arguments + " --checkpoint run.ckpt");
     ASSERT_EQ(last.exit_code, 0) << last.err;
     EXPECT_THAT(last.err, HasSubstr(std::string("resuming, ") + std::to_string(before_last) + " of " + std::to_string(jobs)));
-    for (std::size_t i = 0; i < outputs.size(); ++i) EXPECT_EQ(slurp(work(outputs[i])), slurp(work(reference[i]))) << outputs[i];
+    for (std::size_t i = 0; i < outputs.size(); ++i) EXPECT_TRUE(same_text(work(reference[i]), work(outputs[i])));
     const std::map<std::size_t, int> recorded = recorded_jobs(checkpoint);
     EXPECT_EQ(recorded.size(), jobs);
     for (const auto& [job, count] : recorded) EXPECT_EQ(count, 1) << "job " << job << " recorded " << count << " times";
@@ -109,7 +110,7 @@ TEST_F(SequenceCheckpoint, OtherOptionsOrInputsAreRefused) {
   // --threads does not change results, so it may change between runs.
   const Result other_threads = run(options("p.json", "p.csv", 2) + " --checkpoint run.ckpt");
   ASSERT_EQ(other_threads.exit_code, 0) << other_threads.err;
-  EXPECT_EQ(slurp(work("p.json")), slurp(work("plan.json")));
+  EXPECT_TRUE(same_text(work("plan.json"), work("p.json")));
   expect_error(options("p2.json", "p2.csv") + " --checkpoint plan.json", "plan.json");
 }
 

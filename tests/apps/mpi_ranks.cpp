@@ -16,6 +16,7 @@ namespace fs = std::filesystem;
 using asmplan::cli_testing::quoted;
 using asmplan::cli_testing::Result;
 using asmplan::cli_testing::slurp;
+using asmplan::cli_testing::same_text;
 
 std::string tool(const std::string& name) { return quoted(fs::path(ASMPLAN_BINARY_DIR) / "apps" / name); }
 std::string chainsaw() { return quoted(fs::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw" / "assembly.json"); }
@@ -47,7 +48,7 @@ class MpiRuns : public asmplan::cli_testing::CliHarness {
   void expect_same(const std::vector<std::string>& reference, const std::vector<std::string>& other) const {
     for (std::size_t i = 0; i < reference.size(); ++i) {
       ASSERT_TRUE(fs::exists(work(other[i]))) << other[i];
-      EXPECT_EQ(slurp(work(other[i])), slurp(work(reference[i]))) << other[i] << " differs from " << reference[i];
+      EXPECT_TRUE(same_text(work(reference[i]), work(other[i])));
     }
   }
   /// `command -o one.json` alone on 1 thread, on 2 ranks of 1 thread (two.json) and on 3 ranks of
@@ -148,15 +149,34 @@ TEST_F(RootReads, OutputsEqualTheOneProcessRunWithInputsOnRankZerosFolderOnly) {
   ASSERT_EQ(alone_in_a(data + "one.json"), 0);
   const Result motion = split(data + "two.json");
   ASSERT_EQ(motion.exit_code, 0) << motion.err;
-  EXPECT_EQ(slurp(work("a/two.json")), slurp(work("a/one.json")));
+  EXPECT_TRUE(same_text(work("a/one.json"), work("a/two.json")));
   EXPECT_NE(slurp(work("a/one.json")).find("\"motion\""), std::string::npos);
 
   const std::string sequence = tool("asm-sequence") + " one.json --trials 6 --generations 20 --threads 1 -o ";
   ASSERT_EQ(alone_in_a(sequence + "plan_one.json"), 0);
   const Result plan = split(sequence + "plan_two.json");
   ASSERT_EQ(plan.exit_code, 0) << plan.err;
-  EXPECT_EQ(slurp(work("a/plan_two.json")), slurp(work("a/plan_one.json")));
+  EXPECT_TRUE(same_text(work("a/plan_one.json"), work("a/plan_two.json")));
   // Rank 1 wrote nothing in its own folder.
+  EXPECT_TRUE(fs::is_empty(work("b")));
+}
+
+TEST_F(RootReads, ACellsUrdfArmIsReadOnRankZeroOnly) {
+  // The cell names its arm's URDF file relative to itself; both exist only in `a`, so rank 1
+  // builds the arm from the text rank 0 read with the cell.
+  fs::copy(fs::path(ASMPLAN_SOURCE_DIR) / "tests/motion/data/panda_dh.urdf", work("a/panda_dh.urdf"));
+  ASSERT_EQ(alone_in_a(tool("asm-motion") + " grasps chainsaw/assembly.json --placements 1 --write-cell panda.json -o g.json"), 0);
+  std::string cell = slurp(work("a/panda.json"));
+  const std::size_t model = cell.find("\"model\": \"panda\"");
+  ASSERT_NE(model, std::string::npos) << cell.substr(0, 400);
+  cell.replace(model, std::string("\"model\": \"panda\"").size(),
+               "\"model\": \"urdf\", \"urdf\": \"panda_dh.urdf\", \"base_link\": \"panda_link0\", \"tip_link\": \"panda_link8\"");
+  std::ofstream(work("a/cell.json")) << cell;
+  const std::string grasps = tool("asm-motion") + " grasps chainsaw/assembly.json --cell cell.json --placements 1 --threads 1 -o ";
+  ASSERT_EQ(alone_in_a(grasps + "one.json"), 0);
+  const Result r = split(grasps + "two.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(same_text(work("a/one.json"), work("a/two.json")));
   EXPECT_TRUE(fs::is_empty(work("b")));
 }
 

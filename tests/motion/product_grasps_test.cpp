@@ -11,6 +11,7 @@
 
 #include "geometry/load.hpp"
 #include "motion/reach.hpp"
+#include "motion/urdf_arm.hpp"
 
 namespace asmplan::motion {
 namespace {
@@ -134,6 +135,7 @@ TEST(ProductGrasps, TheCellsUrdfArmDecidesReach) {
   Cell cell = default_cell(chainsaw());
   cell.arm.model = ArmDescription::Model::urdf;
   cell.arm.urdf = std::filesystem::path(ASMPLAN_SOURCE_DIR) / "tests/motion/data/panda_dh.urdf";
+  cell.arm.urdf_xml = read_urdf(cell.arm.urdf);
   cell.arm.base_link = "panda_link0";
   cell.arm.tip_link = "panda_link8";
   const std::size_t motor = index_of(chainsaw(), "P2");

@@ -68,6 +68,7 @@ TEST(UrdfChain, ArmDescriptionBuildsTheUrdfArm) {
   ArmDescription description;
   description.model = ArmDescription::Model::urdf;
   description.urdf = kPandaUrdf;
+  description.urdf_xml = read_urdf(kPandaUrdf);
   description.base_link = "panda_link0";
   description.tip_link = "panda_link8";
   description.T_F_T.translation() = Eigen::Vector3d(0.0, 0.0, 100.0);
