@@ -93,7 +93,7 @@ void add_uncertainty(relations::RelationSet& rs, std::mt19937_64& rng) {
       relations::PartMask with((n + 63) / 64, 0);
       for (std::size_t j = 0; j < context.size(); ++j)
         if ((subset >> j) & 1U) with[0] |= std::uint64_t{1} << context[j];
-      scores.assembly.push_back({with, score(rng)});
+      scores.assembly.push_back({with, score(rng), std::nullopt});
     }
     motion.uncertainty.push_back(std::move(scores));
   }
