@@ -18,6 +18,7 @@
 #include "apps/report/page.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
+#include "geometry/units.hpp"
 #include "motion/algorithm2.hpp"
 #include "parallel/jobs.hpp"
 #include "relations/analyze.hpp"
@@ -67,6 +68,8 @@ int run_plan(PlanRun& o) {
     std::fprintf(stderr, "asm-plan: motion: %zu/%zu plans, %.1f s, about %.0f s left\n", done, total, seconds,
                  seconds / static_cast<double>(done) * static_cast<double>(total - done));
   };
+  // SPEC 5.4: the motion worlds' eps_c is the relations tolerance (one per assembly, SPEC 3), as in asm-motion data.
+  o.motion.eps_c = relations.tolerance * geometry::millimetres_per_unit(relations.unit).value_or(1.0);
   motion::Algorithm2Result motion = motion::run_algorithm2(assembly, relations, cell, o.motion);
   for (const std::string& warning : motion.warnings)
     if (root) std::cerr << "asm-plan: warning: " << warning << "\n";

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 
@@ -111,12 +113,29 @@ struct TrayFailures {
   }
 };
 
+/// The grasp that stands for the class of `blockers` among `classes` (candidates in quality order,
+/// placements in order): SPEC 5.8 picks from the approach pose above the tray, so the first whose
+/// approach axis z_G, with the part in its tray (R_WA), points down within 30 deg of the vertical;
+/// else the one pointing down the most. A side approach starts 50 mm back inside the tray's wall.
+GraspClass picked_from_above(const std::vector<GraspClass>& classes, const PartMask& blockers, const Eigen::Matrix3d& R_WA) {
+  const double steep = std::cos(30.0 * std::numbers::pi / 180.0);
+  const GraspClass* best = nullptr;
+  double best_down = -2.0;
+  for (const GraspClass& c : classes) {
+    if (c.blockers != blockers) continue;
+    const double down = -(R_WA * c.grasp.T_AG.linear().col(2)).z();
+    if (down >= steep) return c;
+    if (down > best_down) best = &c, best_down = down;
+  }
+  return *best;
+}
+
 /// Per part, its usable grasp classes at any placement: the parts its grasps hit in the complete
-/// product, minimal sets only. A grasp that is infeasible in the part's tray (SPEC 5.8: the arm
+/// product, minimal sets only, each represented by picked_from_above. A grasp that is infeasible in the part's tray (SPEC 5.8: the arm
 /// reaches the grasp at pick), hits the part itself or a cell body, or is out of reach at the
 /// placement is no grasp at all. `why[k]` says why part k has no class ("" when it has one).
-std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& assembly, const ProductGrasps& grasps,
-                                                   std::vector<std::string>& why) {
+std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& assembly, const Cell& cell,
+                                                   const ProductGrasps& grasps, std::vector<std::string>& why) {
   const std::size_t n = assembly.parts.size();
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < n; ++i) index[assembly.parts[i].name] = static_cast<int>(i);
@@ -145,6 +164,12 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
         classes.push_back({std::move(mask), pg.candidates[g], grasp_detail(static_cast<int>(c) - 1, pg.tool, pg.candidates[g].T_AG)});
       }
     out[pg.part] = minimal_classes(classes);
+    Eigen::Isometry3d T_TA;
+    const int tray_index = cell.tray_of(assembly.parts[pg.part].name, &T_TA);
+    if (tray_index >= 0) {
+      const Eigen::Matrix3d R_WA = (cell.trays[static_cast<std::size_t>(tray_index)].T_WT * T_TA).linear();
+      for (GraspClass& c : out[pg.part]) c = picked_from_above(classes, c.blockers, R_WA);
+    }
     if (out[pg.part].empty()) why[pg.part] = tray.grasps.empty() ? "no grasp usable at any placement" : tray.reason();
   }
   return out;
@@ -563,7 +588,7 @@ Algorithm2Result run_algorithm2(const geometry::Assembly& assembly, const relati
   grasp_options.placements = options.placements;
   grasp_options.eps_c = options.eps_c;
   std::vector<std::string> grasp_why;
-  result.grasps = grasp_classes(assembly, product_grasps(assembly, cell, all, grasp_options), grasp_why);
+  result.grasps = grasp_classes(assembly, cell, product_grasps(assembly, cell, all, grasp_options), grasp_why);
   for (std::size_t k = 0; k < n; ++k)
     if (!grasp_why[k].empty() && k != assembly.base_index())
       result.warnings.push_back("part '" + assembly.parts[k].name + "': " + grasp_why[k]);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -39,14 +40,24 @@ TEST_F(MotionDataCli, MotionSectionIsReadableAndTheSameOnOneAndTwoThreads) {
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_TRUE(same_text(work("one.json"), work("two.json")));
 
-  // One asmplan.policy per planned (part, subassembly): 1 or 2 per part with a context of <= 1.
-  std::size_t policies = 0;
+  // One asmplan.policy per planned (part, subassembly): 1 or 2 per part with a context of <= 1;
+  // one per part and grasp class for its pick (PART_pickC.json), and the transports
+  // (PART_MASK_transportC.json), each file's task as its name says.
+  std::map<std::string, std::size_t> policies;
   for (const auto& entry : fs::directory_iterator(work("policies"))) {
-    ++policies;
-    EXPECT_EQ(nlohmann::json::parse(slurp(entry.path()))["format"], "asmplan.policy") << entry.path();
+    const std::string name = entry.path().filename().string();
+    const std::string task = name.find("_pick") != std::string::npos        ? "pick"
+                             : name.find("_transport") != std::string::npos ? "transport"
+                                                                            : "assembly";
+    ++policies[task];
+    const nlohmann::json policy = nlohmann::json::parse(slurp(entry.path()));
+    EXPECT_EQ(policy["format"], "asmplan.policy") << name;
+    EXPECT_EQ(policy["task"], task) << name;
   }
-  EXPECT_GE(policies, 14U);
-  EXPECT_LE(policies, 28U);
+  EXPECT_GE(policies["assembly"], 14U);
+  EXPECT_LE(policies["assembly"], 28U);
+  EXPECT_GE(policies["pick"], 13U);  // every part but perhaps the base has a grasp class
+  EXPECT_GE(policies["transport"], 13U);
   const nlohmann::json doc = nlohmann::json::parse(slurp(work("one.json")));
   EXPECT_EQ(doc["format"], "asmplan.relations");
   const nlohmann::json& motion = doc["motion"];
@@ -56,8 +67,11 @@ TEST_F(MotionDataCli, MotionSectionIsReadableAndTheSameOnOneAndTwoThreads) {
   // At most one context part: 1 or 2 subassemblies per part, an entry for each solved one.
   for (const nlohmann::json& scores : motion["uncertainty"]) {
     EXPECT_LE(scores["assembly"].size(), 2U);
-    EXPECT_EQ(scores["pick"], 1.0);
+    EXPECT_EQ(scores["pick"], 1.0);  // RRT-Connect's plans score 1 (SPEC 5.7)
+    EXPECT_EQ(scores["transport"], 1.0);
   }
+  ASSERT_EQ(motion["reasons"].size(), 14U);
+  EXPECT_EQ(doc["version"], 2);
   // asm-sequence reads it back (the documented format): a plan with three objectives.
   const Result planned = run(tool("asm-sequence"), "one.json --objectives d,e,u --trials 2 --generations 5 -o plan.json");
   ASSERT_EQ(planned.exit_code, 0) << planned.err;
