@@ -7,6 +7,9 @@
 
 #include <tbb/global_control.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "datasets/csg.hpp"
 #include "motion/algorithm2.hpp"
 #include "relations/relations_io.hpp"
@@ -80,6 +83,17 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
     ASSERT_EQ(r.picks[static_cast<std::size_t>(k)].size(), r.grasps[static_cast<std::size_t>(k)].size());
     EXPECT_TRUE(r.picks[static_cast<std::size_t>(k)].front().solved) << r.picks[static_cast<std::size_t>(k)].front().why;
     EXPECT_EQ(r.motion.reasons[static_cast<std::size_t>(k)], "");
+  }
+  // Each class is represented by a grasp approaching from above in the tray (SPEC 5.8: the pick
+  // starts above the tray): a 20 mm block and a 60 mm cap have such grasps, within 30 deg of straight down.
+  for (int k : {P, C}) {
+    Eigen::Isometry3d T_TA;
+    const int tray = cell.tray_of(product.assembly.parts[static_cast<std::size_t>(k)].name, &T_TA);
+    ASSERT_GE(tray, 0);
+    for (const GraspClass& g : r.grasps[static_cast<std::size_t>(k)]) {
+      const Eigen::Vector3d approach = (cell.trays[static_cast<std::size_t>(tray)].T_WT * T_TA).linear() * g.grasp.T_AG.linear().col(2);
+      EXPECT_LE(approach.z(), -std::cos(30.0 * std::numbers::pi / 180.0)) << k;
+    }
   }
   EXPECT_TRUE(plan_of(r, P, {B}).transports.front().solved) << plan_of(r, P, {B}).transports.front().why;
   EXPECT_TRUE(plan_of(r, C, {}).transports.front().solved) << plan_of(r, C, {}).transports.front().why;
