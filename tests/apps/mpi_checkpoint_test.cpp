@@ -130,8 +130,9 @@ class MotionCheckpoint : public CheckpointKill {
 
 TEST_F(MotionCheckpoint, KilledThreeTimesThenResumedWritesTheUninterruptedMotionSection) {
   ASSERT_EQ(run(options("reference.json")).exit_code, 0);
-  // 28 plans: 14 parts, each alone and with its one context part.
-  expect_kills_change_nothing(options("motion.json"), {"motion.json"}, {"reference.json"}, 28, 150);
+  // 42 jobs: 28 plans (14 parts, each alone and with its one context part, each with its
+  // transports), then one picking job per part.
+  expect_kills_change_nothing(options("motion.json"), {"motion.json"}, {"reference.json"}, 42, 150);
 }
 
 }  // namespace
