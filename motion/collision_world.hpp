@@ -36,9 +36,10 @@
 ///  - contacts(): every pair of triangles within eps_c (exact distance), grouped by feature pair.
 ///  - clearance(): the exact distance between the surfaces (0 when they cross), capped.
 ///
-/// Cost: no allocation per query once the calling thread's scratch buffers have grown. All
-/// queries are const and safe from many threads; build worlds per task (shapes are shared, a
-/// world is a list of shapes and poses).
+/// Cost: no allocation per query once the calling thread's scratch buffers have grown and the
+/// distance queries' triangle hierarchies are built (on first use, once per world and shape,
+/// motion/triangle_index.hpp). All queries are const and safe from many threads; build worlds
+/// per task (shapes are shared, a world is a list of shapes and poses).
 #include <Eigen/Geometry>
 #include <compare>
 #include <cstddef>

@@ -116,9 +116,14 @@ double TriangleIndex::segment_distance(const Eigen::Vector3d& p0, const Eigen::V
   return std::max(best, 0.0);
 }
 
-WorldIndex::WorldIndex(const std::vector<StaticBody>& bodies) {
-  bodies_.reserve(bodies.size());
-  for (const StaticBody& b : bodies) bodies_.push_back(std::make_unique<TriangleIndex>(*b.shape));
+WorldIndex::WorldIndex(const std::vector<StaticBody>& bodies)
+    : body_built_(std::make_unique<std::once_flag[]>(bodies.size())), bodies_(bodies.size()) {
+  for (const StaticBody& b : bodies) body_shapes_.push_back(b.shape);
+}
+
+const TriangleIndex& WorldIndex::body(std::size_t b) const {
+  std::call_once(body_built_[b], [&] { bodies_[b] = std::make_unique<TriangleIndex>(*body_shapes_[b]); });
+  return *bodies_[b];
 }
 
 const TriangleIndex& WorldIndex::link(const ShapePtr& shape) const {

@@ -59,17 +59,20 @@ class TriangleIndex {
   std::vector<Leaf> leaves_;
 };
 
-/// The indices of a world's static bodies (by body) and, built on first use, of the moving
-/// bodies' link shapes (kept alive here, so a shape's address names it as long as the world lives).
+/// The indices of a world's static bodies (by body) and of the moving bodies' link shapes, each
+/// built on its first distance query (worlds that only answer collision queries, as the grasp
+/// checks' do, never build one); link shapes are kept alive here, so a shape's address names it
+/// as long as the world lives. Thread-safe.
 class WorldIndex {
  public:
   explicit WorldIndex(const std::vector<StaticBody>& bodies);
-  [[nodiscard]] const TriangleIndex& body(std::size_t b) const { return *bodies_[b]; }
-  /// Thread-safe.
+  [[nodiscard]] const TriangleIndex& body(std::size_t b) const;
   [[nodiscard]] const TriangleIndex& link(const ShapePtr& shape) const;
 
  private:
-  std::vector<std::unique_ptr<TriangleIndex>> bodies_;
+  std::vector<ShapePtr> body_shapes_;
+  std::unique_ptr<std::once_flag[]> body_built_;
+  mutable std::vector<std::unique_ptr<TriangleIndex>> bodies_;
   mutable std::mutex mutex_;
   mutable std::map<const Shape*, std::pair<ShapePtr, std::unique_ptr<TriangleIndex>>> links_;
 };
