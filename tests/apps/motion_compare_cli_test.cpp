@@ -53,13 +53,22 @@ class MotionCompareCli : public CliHarness {
     return json::parse(slurp(work("plan_" + section_file)));
   }
 
-  /// The `score` of every policy file in `folder` that is solved.
-  std::vector<json> solved_scores(const std::string& folder) const {
+  /// The assembly tasks' policy files in `folder` (the table compares the assembly plans; Algorithm
+  /// 2 also writes its pick and transport policies there).
+  std::vector<json> assembly_policies(const std::string& folder) const {
     std::vector<json> out;
     for (const auto& entry : fs::directory_iterator(work(folder))) {
-      const json policy = json::parse(slurp(entry.path()));
-      if (policy["solved"].get<bool>()) out.push_back(policy["score"]);
+      json policy = json::parse(slurp(entry.path()));
+      if (policy["task"] == "assembly") out.push_back(std::move(policy));
     }
+    return out;
+  }
+
+  /// The `score` of every assembly policy file in `folder` that is solved.
+  std::vector<json> solved_scores(const std::string& folder) const {
+    std::vector<json> out;
+    for (const json& policy : assembly_policies(folder))
+      if (policy["solved"].get<bool>()) out.push_back(policy["score"]);
     return out;
   }
 };
@@ -89,8 +98,7 @@ TEST_F(MotionCompareCli, RowsAreWhatDataAndSequenceGiveAndTheRrtFamilyScoresOne)
     // The same plans as asm-motion data's with the same options: one policy file per planned task.
     const json data = section(name, "", 60, "policies_" + name);
     const std::vector<json> scores = solved_scores("policies_" + name);
-    std::size_t files = 0;
-    for ([[maybe_unused]] const auto& entry : fs::directory_iterator(work("policies_" + name))) ++files;
+    const std::size_t files = assembly_policies("policies_" + name).size();
     EXPECT_EQ(row["plans"].get<std::size_t>(), files + row["blocked"].get<std::size_t>()) << name;
     ASSERT_EQ(row["solved"].get<std::size_t>(), scores.size()) << name;
     ASSERT_GT(scores.size(), 0U) << name;
@@ -107,9 +115,11 @@ TEST_F(MotionCompareCli, RowsAreWhatDataAndSequenceGiveAndTheRrtFamilyScoresOne)
     const json plan = sequence(name + ".json");
     EXPECT_EQ(row["available_rate"], plan["available_rate"]) << name;
     EXPECT_EQ(row["available_trials"], plan["available_trials"]) << name;
-    ASSERT_GT(row["available_trials"].get<int>(), 0) << name;
-    EXPECT_EQ(row["f_u"]["mean"], 1.0) << name;
-    EXPECT_EQ(row["f_u"]["mean"], plan["statistics"]["uncertainty"]["mean"]) << name;
+    // No trial is available on rod_brackets since Algorithm 2 requires a grasp feasible in the
+    // tray (SPEC 5.8): the 40 mm pads, centred on the contacts, reach into the tray floor beside
+    // the thin rod lying there (motion.reasons says so), whatever the planner.
+    EXPECT_EQ(row["available_trials"].get<int>(), 0) << name;
+    EXPECT_TRUE(row["f_u"].is_null()) << name;  // f_u has no mean over no available trial
   }
   // RRT grows one tree from the start, so only the start node can touch a part (never on the
   // path's contact-free goal approach); RRT-Connect's goal root is the assembled pose, in contact.
