@@ -178,11 +178,26 @@ std::string uncertainty_text(const ReportInputs& in, const std::string& part) {
   return "pick " + fixed(scores.pick, 3) + ", transport " + fixed(scores.transport, 3);
 }
 
+/// The fixture placement (SPEC 5.3) of the motion set a plan.json step uses, when Algorithm 2 chose one.
+std::string placement_text(const json& step) {
+  const json motion = step.value("motion", json());
+  if (!motion.is_object() || !motion.contains("placement") || !motion["placement"].is_number_integer()) return "&mdash;";
+  return std::to_string(motion["placement"].get<long long>());
+}
+
+/// Whether some step of the plan names its placement (the plan was made with a motion section).
+bool plan_has_placements(const json& plan) {
+  for (const auto& step : plan["steps"])
+    if (placement_text(step) != "&mdash;") return true;
+  return false;
+}
+
 std::string steps_section(const ReportInputs& in) {
   if (!in.plan || !in.plan->contains("steps")) return section("steps", "Steps", absent("no plan.json (asm-sequence -o)"));
   std::string body;
   if (!in.grasps) body += absent("grasps: no grasps.json (asm-motion grasps); column shows a dash");
-  body += absent("placements: no motion plan (asm-motion plan, Algorithm 2); column shows a dash");
+  if (!plan_has_placements(*in.plan))
+    body += absent("placements: no step has a motion set (asm-motion data, Algorithm 2); column shows a dash");
   if (!in.relations || !in.relations->motion)
     body += absent("uncertainty: relations.json has no motion section (asm-motion); column shows a dash");
   body += "<table><tr><th>#</th><th>part</th><th>label</th><th>tool</th><th>grasp</th><th>placement</th>"
@@ -194,7 +209,7 @@ std::string steps_section(const ReportInputs& in) {
     const std::string touches = joined(step.value("touches", json::array()));
     const std::string violates = joined(step.value("violates", json::array()));
     body += "<tr><td class=\"num\">" + std::to_string(++position) + "</td><td>" + escape(part) + "</td><td>" + escape(label) +
-            "</td><td>" + tool_for(label) + "</td><td>" + grasp_text(in, part) + "</td><td>&mdash;</td><td class=\"vector\">" +
+            "</td><td>" + tool_for(label) + "</td><td>" + grasp_text(in, part) + "</td><td>" + placement_text(step) + "</td><td class=\"vector\">" +
             vector_text(step.value("insertion", json())) + "</td><td>" + uncertainty_text(in, part) + "</td><td>" +
             escape(touches) + "</td><td>" + (violates.empty() ? "&mdash;" : escape(violates)) + "</td></tr>\n";
   }

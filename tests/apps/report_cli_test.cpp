@@ -209,8 +209,16 @@ TEST_F(ReportCli, AsmPlanWritesThePageAsmReportMakesOfItsFolder) {
   // plate_bolts has 5 parts: the assembly, the exploded view and 5 steps; relations.json with its
   // motion section, plan.json and pareto.csv are all drawn from.
   EXPECT_EQ(count(page, "<img class=\"picture\""), 7U);
-  for (const char* note : {"no relations.json", "no plan.json", "no pareto.csv", "no motion section", "no assembly meshes"})
+  for (const char* note : {"no relations.json", "no plan.json", "no pareto.csv", "no motion section", "no assembly meshes",
+                           "no step has a motion set"})
     EXPECT_THAT(page, Not(HasSubstr(note)));
+  // Each step whose motion set plan.json names shows its placement (one computed: 0), and only those.
+  std::size_t placed = 0;
+  const nlohmann::json plan = nlohmann::json::parse(slurp(work("plan/plan.json")));
+  for (const auto& s : plan["steps"])
+    placed += s.contains("motion") && s["motion"].is_object() && s["motion"]["placement"] == 0 ? 1 : 0;
+  EXPECT_GE(placed, 1U);
+  EXPECT_EQ(count(page, "</td><td>0</td><td class=\"vector\">"), placed);
   ASSERT_EQ(run("plan --input " + sh(step) + " -o again.html").exit_code, 0);
   EXPECT_TRUE(slurp(work("again.html")) == page) << "asm-plan's report.html differs from asm-report's page of its folder";
 }
