@@ -132,15 +132,21 @@ const relations::MotionData::AssemblyScore* Objectives::assembly_entry(int part,
   return nullptr;
 }
 
-double Objectives::assembly_uncertainty(int part, const PartSet& earlier) const {
-  const auto* entry = assembly_entry(part, earlier);
+double Objectives::assembly_term(const relations::MotionData::AssemblyScore* entry) const {
   return entry != nullptr ? normalised(entry->score, assembly_max_) : 1.0;
 }
 
-double Objectives::transport_uncertainty(int part, const PartSet& earlier) const {
-  const auto* entry = assembly_entry(part, earlier);
+double Objectives::transport_term(int part, const relations::MotionData::AssemblyScore* entry) const {
   const double part_score = scores_[static_cast<std::size_t>(part)].transport;
   return normalised(entry != nullptr ? entry->transport.value_or(part_score) : part_score, transport_max_);
+}
+
+double Objectives::assembly_uncertainty(int part, const PartSet& earlier) const {
+  return assembly_term(assembly_entry(part, earlier));
+}
+
+double Objectives::transport_uncertainty(int part, const PartSet& earlier) const {
+  return transport_term(part, assembly_entry(part, earlier));
 }
 
 double Objectives::uncertainty(std::span<const int> order) const {
@@ -149,7 +155,8 @@ double Objectives::uncertainty(std::span<const int> order) const {
   steps.reserve(order.size());
   for (const int k : order) {
     const auto& s = scores_[static_cast<std::size_t>(k)];
-    steps.push_back(normalised(s.pick, pick_max_) + transport_uncertainty(k, earlier) + assembly_uncertainty(k, earlier));
+    const auto* entry = assembly_entry(k, earlier);  // one lookup serves the transport and assembly terms
+    steps.push_back(normalised(s.pick, pick_max_) + transport_term(k, entry) + assembly_term(entry));
     earlier.insert(k);
   }
   return order_independent_sum(std::move(steps)) / (3.0 * parts_);

@@ -48,6 +48,9 @@ class Objectives {
  private:
   /// The assembly entry of `part` whose subassembly equals `earlier` within the part's context; null when none.
   [[nodiscard]] const relations::MotionData::AssemblyScore* assembly_entry(int part, const PartSet& earlier) const;
+  /// The normalised assembly and transport scores of an entry (null: none matched).
+  [[nodiscard]] double assembly_term(const relations::MotionData::AssemblyScore* entry) const;
+  [[nodiscard]] double transport_term(int part, const relations::MotionData::AssemblyScore* entry) const;
 
   int parts_;
   relations::IntMatrix doc_;
