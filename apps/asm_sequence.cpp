@@ -11,6 +11,7 @@
 
 #include "apps/cli.hpp"
 #include "apps/inputs.hpp"
+#include "apps/trial_limits.hpp"
 #include "geometry/errors.hpp"
 #include "parallel/checkpoint.hpp"
 #include "parallel/jobs.hpp"
@@ -23,6 +24,11 @@ namespace {
 
 using namespace asmplan;
 using namespace asmplan::sequencing;
+using cli::kMaxEvaluationsPerTrial;
+using cli::kMaxGenerations;
+using cli::kMaxPopulation;
+using cli::kMaxThreads;
+using cli::kMaxTrials;
 
 Algorithm parse_algorithm(const std::string& text) {
   if (text == "nsga3") return Algorithm::nsga3;
@@ -43,14 +49,6 @@ Feasibility parse_feasibility(const std::string& text) {
   throw InputError("--feasibility: unknown mode \"" + text + "\", expected strict or pairwise");
 }
 
-// What one run can honour (issue 12): a trial keeps its population and archive in memory and
-// reports progress only between trials, so a single trial is bounded in evaluations too.
-constexpr std::uint64_t kMaxTrials = 100000;  // every trial keeps its Pareto archive until the merge
-constexpr std::uint64_t kMaxGenerations = 1000000;
-constexpr std::uint64_t kMaxPopulation = 100000;
-constexpr std::uint64_t kMaxEvaluationsPerTrial = 1000000000;  ///< generations x population
-constexpr std::uint64_t kMaxThreads = 4096;
-
 /// The numeric options as typed: CLI11 would wrap "-1" into an unsigned and round "1e20".
 struct NumericOptions {
   std::string trials, generations, population, seed, threads;
@@ -69,9 +67,7 @@ void apply_numeric_options(const NumericOptions& text, TrialOptions& options) {
 
 /// `what`: empty for the run itself, "--compare-algorithms nsga2: " for a comparison run.
 void print_progress(const std::string& what, std::size_t done, std::size_t total, std::size_t available) {
-  char share[32];
-  std::snprintf(share, sizeof share, "%.1f", 100.0 * static_cast<double>(available) / static_cast<double>(done));
-  std::cerr << "asm-sequence: " << what << done << "/" << total << " trials, " << share << " % available\n";
+  cli::print_trial_progress("asm-sequence: " + what, done, total, available);
 }
 
 /// Every algorithm run with `options` otherwise unchanged, in a fixed order; the run already made

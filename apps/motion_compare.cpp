@@ -18,6 +18,7 @@
 
 #include "apps/cli.hpp"
 #include "apps/motion_commands.hpp"
+#include "apps/trial_limits.hpp"
 #include "geometry/errors.hpp"
 #include "motion/algorithm2.hpp"
 #include "motion/planner_comparison.hpp"
@@ -33,9 +34,6 @@ namespace {
 
 /// Fig. 7's planners, the report's proposal first.
 constexpr const char* kDefaultPlanners = "concerrt,cerrt,rrt,rrtconnect,rrtstar,rrtstarconnect";
-constexpr std::uint64_t kMaxTrials = 100000;          // as asm-sequence
-constexpr std::uint64_t kMaxGenerations = 1000000;
-constexpr std::uint64_t kMaxThreads = 4096;
 
 struct CompareOptions {
   std::string input, relations, cell, output, planners = kDefaultPlanners;
@@ -111,10 +109,7 @@ int run_compare(const CompareOptions& o) {
     section.motion = std::move(result.motion);
     const sequencing::AssemblyProblem problem(section, problem_options);
     const std::string what = "asm-motion: " + planner + ": ";
-    trials.progress = [&](std::size_t done, std::size_t available) {
-      std::fprintf(stderr, "%s%zu/%zu trials, %.1f %% available\n", what.c_str(), done, trials.trials,
-                   100.0 * static_cast<double>(available) / static_cast<double>(done));
-    };
+    trials.progress = [&](std::size_t done, std::size_t available) { print_trial_progress(what, done, trials.trials, available); };
     row.orders = optimise_orders(problem, trials);
     rows.push_back(std::move(row));
   }
