@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <unordered_map>
 
@@ -152,6 +154,26 @@ Isometry3d frame(const Vector3d& x, const Vector3d& y, const Vector3d& z, const 
   return T;
 }
 
+/// How far the part reaches beyond the plane through `from` normal to the unit `z` (the support
+/// function of its vertices), mm.
+double extent_along(const geometry::Mesh& mesh, const Vector3d& from, const Vector3d& z) {
+  double out = -std::numeric_limits<double>::infinity();
+  for (const Vector3d& v : mesh.vertices) out = std::max(out, (v - from).dot(z));
+  return out;
+}
+
+/// The fingertip depth of an approach whose contact axis lies `reach` mm before the part's
+/// farthest point along it (GraspOptions::tip_clearance): the pads' ends tip_clearance short of
+/// that point; none when a listed depth (at most `deepest_listed`) already ends them there or
+/// shorter, or when the pads would reach less than min_tip_overlap past the axis.
+std::optional<double> tip_depth(double reach, double half_length, double deepest_listed, const GraspOptions& options) {
+  const double past_axis = reach - options.tip_clearance;
+  if (past_axis < options.min_tip_overlap) return std::nullopt;
+  const double depth = half_length - past_axis;
+  if (depth <= deepest_listed) return std::nullopt;
+  return depth;
+}
+
 double distance_to_line(const Vector3d& p, const Vector3d& on_line, const Vector3d& unit) {
   return (p - on_line).cross(unit).norm();
 }
@@ -178,11 +200,12 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
   const double stroke = gripper.spec().stroke;
   const double cone = 1.0 / std::sqrt(1.0 + options.friction * options.friction);  // cos(atan(mu))
   const double half_width = 0.5 * gripper.spec().finger_width, half_length = 0.5 * gripper.spec().pad_length;
-  double deepest = 0.0;
-  for (const double d : options.depths) deepest = std::max(deepest, std::abs(d));
-  const double raster_radius = std::hypot(half_width, half_length + deepest) + options.pad_grid;
+  double deepest = 0.0, deepest_listed = -std::numeric_limits<double>::infinity();
+  for (const double d : options.depths) deepest = std::max(deepest, std::abs(d)), deepest_listed = std::max(deepest_listed, d);
   const Vector3d& com = part.mass.center_of_mass;
   std::vector<RayHit> line;
+  std::vector<Vector3d> approaches(static_cast<std::size_t>(std::max(0, options.rotations)));
+  std::vector<std::vector<double>> depths(approaches.size());
   for (const Sample& s : samples) {
     // Nothing of the part beyond p along n: the +y finger reaches p first.
     if (scene.any_hit(Ray{s.p + offset * s.n, s.n, 0.0, 2.0 * diagonal})) continue;
@@ -194,15 +217,26 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
     if (exit.normal.dot(-s.n) < cone) continue;  // outside the friction cone
     const Vector3d q = s.p - width * s.n;
     const Vector3d u = s.n.unitOrthogonal(), v = s.n.cross(u);
+    const Vector3d middle = 0.5 * (s.p + q);
+    // Per approach the listed depths and the fingertip one; the rasters reach the deepest pad.
+    double reach_of_pads = deepest;
+    for (std::size_t k = 0; k < approaches.size(); ++k) {
+      const double theta = 2.0 * std::numbers::pi * static_cast<double>(k) / options.rotations;
+      approaches[k] = std::cos(theta) * u + std::sin(theta) * v;
+      depths[k] = options.depths;
+      const std::optional<double> tip = tip_depth(extent_along(mesh, middle, approaches[k]), half_length, deepest_listed, options);
+      if (!tip) continue;
+      depths[k].push_back(*tip);
+      reach_of_pads = std::max(reach_of_pads, *tip);
+    }
+    const double raster_radius = std::hypot(half_width, half_length + reach_of_pads) + options.pad_grid;
     const PadRaster positive = pad_raster(scene, s.p, s.n, u, v, raster_radius, options.pad_grid, diagonal);
     const PadRaster negative = pad_raster(scene, q, -s.n, u, v, raster_radius, options.pad_grid, diagonal);
-    const Vector3d middle = 0.5 * (s.p + q);
-    for (int k = 0; k < options.rotations; ++k) {
-      const double theta = 2.0 * std::numbers::pi * k / options.rotations;
-      const Vector3d z = std::cos(theta) * u + std::sin(theta) * v;
+    for (std::size_t k = 0; k < approaches.size(); ++k) {
+      const Vector3d& z = approaches[k];
       const Vector3d x = s.n.cross(z);
       const Eigen::Vector2d x_uv(x.dot(u), x.dot(v)), z_uv(z.dot(u), z.dot(v));
-      for (const double depth : options.depths) {
+      for (const double depth : depths[k]) {
         const double a = pad_area(positive, x_uv, z_uv, half_width, half_length, depth, options);
         const double b = pad_area(negative, x_uv, z_uv, half_width, half_length, depth, options);
         if (a < options.min_pad_area || b < options.min_pad_area) continue;

@@ -35,6 +35,19 @@ struct GraspOptions {
   /// Where along the pads the contact axis lies: 0 at the pads' centre (the TCP), > 0 that many mm
   /// towards the fingertips (a fingertip grasp of a part low in a tray). One candidate each.
   std::vector<double> depths = {0.0, 12.0};
+  /// Fingertip grasps of thin parts (a plate, a washer, a rod lying in its tray): whatever a part
+  /// rests on lies beyond its farthest point along the approach (tray floor, table, fixture, a part
+  /// below), so when every depth above puts the pads' ends past that point less this clearance,
+  /// one more candidate ends them exactly this short of it (the TCP depth chosen per candidate).
+  /// 1 mm: SPEC 5.5's initial belief is 0.5 mm per axis truncated at 2 sigma, so no particle of a
+  /// picking plan reaches lower than the surface the part rests on.
+  double tip_clearance = 1.0;
+  /// mm: the smallest overlap accepted for a fingertip grasp: the pads reach at least this far
+  /// past the contact axis, so that the axis stays under the pads under the same 1 mm (2 sigma)
+  /// position error and the squeeze acts through the antipodal contacts, not on a pad's edge. With
+  /// tip_clearance it makes 2 mm the lowest contact axis over a resting surface, so a plate lying
+  /// flat is taken when thicker than 2 mm (its pads touch at least 27 mm x (thickness - 1 mm)).
+  double min_tip_overlap = 1.0;
   double pad_tolerance = 0.5;  ///< mm: pad points within this of the part's surface touch it
   double pad_grid = 2.0;       ///< mm: raster of the pad contact area
   double min_pad_area = 20.0;  ///< mm^2 each pad must touch ("the pads lie on the faces")
@@ -63,7 +76,9 @@ struct Grasp {
  * outward normal n and no material of the part beyond it along n, the line along -n through the
  * part to its last exit q (the fingers close from outside on both); a candidate when q's normal
  * is within the friction cone of -n, min_width <= |pq| <= stroke, and then for each of
- * `rotations` approach directions z perpendicular to n and each depth the pads lie on the faces:
+ * `rotations` approach directions z perpendicular to n and each depth (`depths`, then the
+ * fingertip depth when every listed one leaves the pads' ends less than tip_clearance short of
+ * the part's farthest point along z and the pads still reach min_tip_overlap past pq) the pads lie on the faces:
  * nothing of the part rises more than pad_tolerance above either pad's plane under the pad, and
  * each pad touches at least min_pad_area (raster of pad_grid). T_AG: y = n (the +y pad on p), z
  * the approach, origin on pq's midpoint moved back by the depth along z. Sorted by com_distance,

@@ -1,0 +1,168 @@
+// Fingertip grasps of thin parts (motion/grasps.hpp, GraspOptions::tip_clearance): a plate lying
+// in its tray is taken with the pads ending tip_clearance above the pocket floor, by the same grasp
+// at its assembled pose (SPEC 5.8), and a thick block keeps the grasps it had.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "motion/cell.hpp"
+#include "motion/grasps.hpp"
+#include "motion/scenes.hpp"
+#include "world_fixtures.hpp"
+
+namespace asmplan::motion {
+namespace {
+
+using namespace testing;
+
+/// Where along the pads a grasp's contact axis lies: its depth towards the fingertips, mm.
+double depth_of(const Grasp& g) { return (g.T_AG.inverse() * g.contact_positive).z(); }
+
+bool listed_depth(const Grasp& g, const GraspOptions& options) {
+  for (const double d : options.depths)
+    if (std::abs(depth_of(g) - d) < 1e-9) return true;
+  return false;
+}
+
+/// The options of the grasps before fingertip grasps: no overlap is enough for them.
+GraspOptions without_fingertips() {
+  GraspOptions o;
+  o.min_tip_overlap = std::numeric_limits<double>::infinity();
+  return o;
+}
+
+/// One part resting in a tray whose pocket leaves `room` mm beside it on every side (the open
+/// finger, 10 mm off the part and 10 mm thick, needs 20), the pocket floor at z = 0 of the tray
+/// placed at (400, 0, 0); fixture and arm elsewhere (no reach check here).
+struct InTray {
+  geometry::Assembly assembly;
+  Cell cell;
+  std::vector<StaticBody> bodies;
+  CollisionWorld world;
+  GraspContext pick;
+  InTray(geometry::Part part, double room, double pocket_depth)
+      : assembly{}, cell{}, bodies{}, world({}, 0.1), pick{} {
+    const Vector3d size = part.bbox.sizes();
+    assembly.parts.push_back(std::move(part));
+    Tray tray;
+    tray.name = "tray";
+    tray.T_WT = pose({400, 0, 0});
+    tray.pocket = Vector3d(size.x() + 2 * room, size.y() + 2 * room, pocket_depth);
+    const Eigen::AlignedBox3d& box = assembly.parts[0].bbox;
+    tray.parts.push_back({assembly.parts[0].name, pose(-Vector3d(box.center().x(), box.center().y(), box.min().z()))});
+    cell.trays.push_back(tray);
+    cell.fixture.T_WX = pose({0, 0, 60});
+    bodies = cell_bodies(cell);
+    world = CollisionWorld(tray_scene(cell, bodies, assembly, part_shapes(assembly)), 0.1);
+    pick = GraspContext{"pick", &world, static_cast<int>(bodies.size())};
+  }
+};
+
+TEST(FingertipGrasps, AThinPlateInItsTrayIsTakenWithThePadsEndingAboveTheFloor) {
+  // 100 x 60 x 3 mm, lying flat in a 5 mm deep pocket with 25 mm beside it.
+  const InTray scene(box_part("plate", {-50, -30, 0}, {50, 30, 3}), 25.0, 5.0);
+  const geometry::Part& plate = scene.assembly.parts[0];
+  const Gripper gripper;
+  const Screwdriver screwdriver;
+  const GraspOptions options;
+  const double half_pad = 0.5 * gripper.spec().pad_length;
+
+  // Before: the pads centred on the contact or 12 mm towards the tips end 20 or 8 mm past a
+  // contact axis at most 3 mm above the floor, so every grasp reaches into the tray.
+  const std::vector<Grasp> before = gripper_candidates(plate, gripper, without_fingertips());
+  ASSERT_FALSE(before.empty());
+  for (const Grasp& g : before) EXPECT_FALSE(check_grasp(g, scene.pick, gripper, screwdriver).feasible());
+
+  const std::vector<Grasp> after = gripper_candidates(plate, gripper, options);
+  int feasible = 0;
+  for (const Grasp& g : after) {
+    if (!check_grasp(g, scene.pick, gripper, screwdriver).feasible()) continue;
+    ++feasible;
+    EXPECT_FALSE(listed_depth(g, options)) << depth_of(g);
+    const Isometry3d T_WG = scene.pick.T_WA() * g.T_AG;
+    // Straight down across the plate's 60 or 100 mm, closing along a side's normal.
+    EXPECT_NEAR(T_WG.linear().col(2).z(), -1.0, 1e-9);
+    EXPECT_TRUE(std::abs(g.width - 60.0) < 1e-6 || std::abs(g.width - 100.0) < 1e-6) << g.width;
+    // The fingertips (the pads' ends, half a pad ahead of the TCP) tip_clearance above the floor.
+    const double tips = T_WG.translation().z() - half_pad;
+    EXPECT_NEAR(tips, options.tip_clearance, 1e-9);
+    // The contact axis lies at least min_tip_overlap above the tips, so at h in [2, 3] mm; the
+    // depth is what puts the tips there: half a pad + tip_clearance - h.
+    const double h = g.contact_positive.z();
+    EXPECT_GE(h, options.tip_clearance + options.min_tip_overlap - 1e-9);
+    EXPECT_LE(h, 3.0 + 1e-9);
+    EXPECT_NEAR(depth_of(g), half_pad + options.tip_clearance - h, 1e-9);
+    // Quality: the pads touch only the face's band from the tips to the top (3 - 1 = 2 mm by the
+    // 27 mm pad): at most two rows of the 2 mm raster, 13 points each, against ~1000 mm^2 of a
+    // centred pad on a tall face.
+    EXPECT_LE(g.pad_area, 2 * 13 * options.pad_grid * options.pad_grid + 1e-9);
+    EXPECT_GE(g.pad_area, options.min_pad_area);
+  }
+  EXPECT_GT(feasible, 0);
+}
+
+TEST(FingertipGrasps, ThePlatesTrayGraspHoldsAtItsAssembledPoseOnABase) {
+  // SPEC 5.8: the grasp must be feasible in the tray and at the assembly. The plate lies on a
+  // 20 mm base as wide as itself: the fingertips end 1 mm above the base's top, beside the plate.
+  const InTray scene(box_part("plate", {-50, -30, 0}, {50, 30, 3}), 25.0, 5.0);
+  const geometry::Part& plate = scene.assembly.parts[0];
+  const CollisionWorld assembled_world({{make_shape("base", geometry::box({-50, -30, -20}, {50, 30, 0})), Isometry3d::Identity()},
+                                        {make_shape("plate", plate.mesh), Isometry3d::Identity()}},
+                                       0.1);
+  const GraspContext assembled{"assembled", &assembled_world, 1};
+  const Gripper gripper;
+  const Screwdriver screwdriver;
+  int both = 0;
+  for (const Grasp& g : gripper_candidates(plate, gripper)) {
+    if (!check_grasp(g, scene.pick, gripper, screwdriver).feasible()) continue;
+    const Feasibility there = check_grasp(g, assembled, gripper, screwdriver);
+    EXPECT_TRUE(there.feasible()) << there.reason();
+    both += there.feasible() ? 1 : 0;
+  }
+  EXPECT_GT(both, 0);
+}
+
+TEST(FingertipGrasps, AThickBlockKeepsItsGrasps) {
+  // 60 x 40 x 30 mm: the grasps without fingertips are kept, in the same order, and the best grasp
+  // in its tray is the same; fingertip grasps are added only where both listed depths reach past
+  // the block's far end less tip_clearance: contact axes within 20 - 12 + 1 = 9 mm of it.
+  const InTray scene(box_part("block", {-30, -20, 0}, {30, 20, 30}), 25.0, 9.0);
+  const geometry::Part& block = scene.assembly.parts[0];
+  const Gripper gripper;
+  const Screwdriver screwdriver;
+  const GraspOptions options;
+  const std::vector<Grasp> before = gripper_candidates(block, gripper, without_fingertips());
+  const std::vector<Grasp> after = gripper_candidates(block, gripper, options);
+  std::vector<Grasp> kept;
+  for (const Grasp& g : after) {
+    if (listed_depth(g, options)) {
+      kept.push_back(g);
+      continue;
+    }
+    // The far end along the approach: the largest coordinate of a box corner along z.
+    const Vector3d z = g.T_AG.linear().col(2), middle = 0.5 * (g.contact_positive + g.contact_negative);
+    double reach = -1e9;
+    for (const double x : {-30.0, 30.0})
+      for (const double y : {-20.0, 20.0})
+        for (const double zz : {0.0, 30.0}) reach = std::max(reach, (Vector3d(x, y, zz) - middle).dot(z));
+    EXPECT_LT(reach, 9.0 + 1e-9);
+    EXPECT_NEAR(depth_of(g), 0.5 * gripper.spec().pad_length + options.tip_clearance - reach, 1e-9);
+  }
+  EXPECT_GT(after.size(), before.size());
+  ASSERT_EQ(kept.size(), before.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    EXPECT_TRUE(kept[i].T_AG.isApprox(before[i].T_AG, 0.0)) << i;
+    EXPECT_EQ(kept[i].pad_area, before[i].pad_area) << i;
+  }
+  const auto first_feasible = [&](const std::vector<Grasp>& grasps) {
+    for (const Grasp& g : grasps)
+      if (check_grasp(g, scene.pick, gripper, screwdriver).feasible()) return g.T_AG;
+    return Isometry3d(Eigen::Matrix4d::Zero());
+  };
+  const Isometry3d best_before = first_feasible(before);
+  EXPECT_FALSE(best_before.matrix().isZero());
+  EXPECT_TRUE(first_feasible(after).isApprox(best_before, 0.0));
+}
+
+}  // namespace
+}  // namespace asmplan::motion
