@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geometry/primitives.hpp"
+#include "motion/grasps.hpp"
 #include "motion/placements.hpp"
 
 namespace asmplan::motion {
@@ -22,6 +23,18 @@ constexpr double kFixtureHeight = 60.0;
 constexpr double kFixtureMin = 30.0, kFixtureMax = 150.0;
 /// Pocket clearance around a part: a 10 mm finger fits beside it with room to spare.
 constexpr double kPocketClearance = 15.0;
+/// Pocket clearance around a low part, one that rises less above the pocket's rim than the pads
+/// reach past a contact axis at the deepest of GraspOptions::depths (20 - 12 = 8 mm by default):
+/// every grasp of it has its pads reaching below the rim (a fingertip grasp ends them
+/// tip_clearance above the floor, motion/grasps.hpp), so the open finger, open_clearance (10 mm)
+/// off the part and 10 mm thick, fits beside it with 5 mm to spare.
+constexpr double kLowPartPocketClearance = 25.0;
+
+/// How far the pads reach past a contact axis at the deepest listed depth (kLowPartPocketClearance).
+double pads_past_contact(double pad_length) {
+  const std::vector<double>& depths = GraspOptions{}.depths;
+  return 0.5 * pad_length - (depths.empty() ? 0.0 : *std::max_element(depths.begin(), depths.end()));
+}
 /// Pocket depth: this fraction of the part's height, within these bounds.
 constexpr double kPocketDepthFraction = 0.3, kPocketDepthMin = 5.0, kPocketDepthMax = 20.0;
 constexpr double kTrayWall = 5.0, kTrayFloor = 5.0;
@@ -78,8 +91,9 @@ bool same_shape(const geometry::Part& a, const geometry::Part& b) {
   return true;
 }
 
-/// A tray for `members` (identical parts) in a grid, each resting in its assembled orientation.
-Tray grid_tray(const geometry::Assembly& assembly, const std::vector<std::size_t>& members) {
+/// A tray for `members` (identical parts) in a grid, each resting in its assembled orientation;
+/// `pad_length` the gripper's (kLowPartPocketClearance).
+Tray grid_tray(const geometry::Assembly& assembly, const std::vector<std::size_t>& members, double pad_length) {
   const geometry::Part& first = assembly.parts[members.front()];
   const Vector3d size = first.bbox.sizes();
   const auto columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(members.size()))));
@@ -88,15 +102,16 @@ Tray grid_tray(const geometry::Assembly& assembly, const std::vector<std::size_t
   tray.name = "tray_" + first.name;
   tray.wall = kTrayWall;
   tray.floor = kTrayFloor;
-  const double pitch_x = size.x() + kPocketClearance, pitch_y = size.y() + kPocketClearance;
-  tray.pocket = Vector3d(columns * pitch_x + kPocketClearance, rows * pitch_y + kPocketClearance,
-                         std::clamp(kPocketDepthFraction * size.z(), kPocketDepthMin, kPocketDepthMax));
+  const double depth = std::clamp(kPocketDepthFraction * size.z(), kPocketDepthMin, kPocketDepthMax);
+  const double clearance = size.z() - depth < pads_past_contact(pad_length) ? kLowPartPocketClearance : kPocketClearance;
+  const double pitch_x = size.x() + clearance, pitch_y = size.y() + clearance;
+  tray.pocket = Vector3d(columns * pitch_x + clearance, rows * pitch_y + clearance, depth);
   for (std::size_t k = 0; k < members.size(); ++k) {
     const geometry::Part& part = assembly.parts[members[k]];
     const auto column = static_cast<int>(k % static_cast<std::size_t>(columns));
     const auto row = static_cast<int>(k / static_cast<std::size_t>(columns));
-    const Vector3d slot(-0.5 * tray.pocket.x() + kPocketClearance + column * pitch_x + 0.5 * size.x(),
-                        -0.5 * tray.pocket.y() + kPocketClearance + row * pitch_y + 0.5 * size.y(), 0.0);
+    const Vector3d slot(-0.5 * tray.pocket.x() + clearance + column * pitch_x + 0.5 * size.x(),
+                        -0.5 * tray.pocket.y() + clearance + row * pitch_y + 0.5 * size.y(), 0.0);
     const Vector3d bottom_centre(part.bbox.center().x(), part.bbox.center().y(), part.bbox.min().z());
     tray.parts.push_back({part.name, translation(slot - bottom_centre)});
   }
@@ -139,7 +154,7 @@ Cell default_cell(const geometry::Assembly& assembly) {
     if (group == groups.end()) groups.push_back({p});
     else group->push_back(p);
   }
-  for (const auto& g : groups) cell.trays.push_back(grid_tray(assembly, g));
+  for (const auto& g : groups) cell.trays.push_back(grid_tray(assembly, g, cell.gripper.pad_length));
 
   // An arc of the ring centred on -y (the arm's side); the ring grows when the arc would close.
   double widest = 0.0, arc = 0.0;

@@ -82,7 +82,8 @@ Cell read_cell(const std::filesystem::path& file, const geometry::Assembly& asse
  * The default cell of a product (SPEC 5.1): the fixture at the origin (its top 60 mm above the
  * table, its footprint half the base part's, 30..150 mm), one tray per part or per group of
  * identical parts (same mesh up to a translation, laid out in a grid), each pocket 15 mm wider
- * than its parts on every side and 30 % of their height deep (5..20 mm), the parts in their
+ * than its parts on every side (25 mm for parts rising less than 8 mm above the rim, so that the
+ * open fingers of a fingertip grasp fit beside them) and 30 % of their height deep (5..20 mm), the parts in their
  * assembled orientation; the trays on an arc of a ring about the fixture whose radius clears the
  * product by 60 mm, centred on the arm's side; the arm (the Panda) beside the fixture behind the
  * ring's middle tray, facing the fixture; a table under all of it. Deterministic.
