@@ -117,25 +117,32 @@ struct TrayFailures {
 /// placements in order): SPEC 5.8 picks from the approach pose above the tray, so the first whose
 /// approach axis z_G, with the part in its tray (R_WA), points down within 30 deg of the vertical;
 /// else the one pointing down the most. A side approach starts 50 mm back inside the tray's wall.
-GraspClass picked_from_above(const std::vector<GraspClass>& classes, const PartMask& blockers, const Eigen::Matrix3d& R_WA) {
-  const double steep = std::cos(30.0 * std::numbers::pi / 180.0);
+/// Among the steep ones, those closing across the part's removal axis `removal_A` (more than 60 deg
+/// from it) come first: a grasp closing along it has a pad ahead of the part on its way into the
+/// fit (a rod held by its end faces drags a finger through the bores it is pushed into; the
+/// assembly task moves the part alone, so only the transport's goal would catch it).
+GraspClass picked_from_above(const std::vector<GraspClass>& classes, const PartMask& blockers, const Eigen::Matrix3d& R_WA,
+                             const Eigen::Vector3d& removal_A) {
+  const double steep = std::cos(30.0 * std::numbers::pi / 180.0), along = std::cos(60.0 * std::numbers::pi / 180.0);
   const GraspClass* best = nullptr;
+  const GraspClass* first_steep = nullptr;
   double best_down = -2.0;
   for (const GraspClass& c : classes) {
     if (c.blockers != blockers) continue;
     const double down = -(R_WA * c.grasp.T_AG.linear().col(2)).z();
-    if (down >= steep) return c;
+    if (down >= steep && std::abs(c.grasp.T_AG.linear().col(1).dot(removal_A)) < along) return c;
+    if (down >= steep && first_steep == nullptr) first_steep = &c;
     if (down > best_down) best = &c, best_down = down;
   }
-  return *best;
+  return first_steep != nullptr ? *first_steep : *best;
 }
 
 /// Per part, its usable grasp classes at any placement: the parts its grasps hit in the complete
 /// product, minimal sets only, each represented by picked_from_above. A grasp that is infeasible in the part's tray (SPEC 5.8: the arm
 /// reaches the grasp at pick), hits the part itself or a cell body, or is out of reach at the
 /// placement is no grasp at all. `why[k]` says why part k has no class ("" when it has one).
-std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& assembly, const Cell& cell,
-                                                   const ProductGrasps& grasps, std::vector<std::string>& why) {
+std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& assembly, const relations::RelationSet& relations,
+                                                   const Cell& cell, const ProductGrasps& grasps, std::vector<std::string>& why) {
   const std::size_t n = assembly.parts.size();
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < n; ++i) index[assembly.parts[i].name] = static_cast<int>(i);
@@ -168,7 +175,8 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
     const int tray_index = cell.tray_of(assembly.parts[pg.part].name, &T_TA);
     if (tray_index >= 0) {
       const Eigen::Matrix3d R_WA = (cell.trays[static_cast<std::size_t>(tray_index)].T_WT * T_TA).linear();
-      for (GraspClass& c : out[pg.part]) c = picked_from_above(classes, c.blockers, R_WA);
+      const Eigen::Vector3d removal_A = removal_direction(relations, static_cast<int>(pg.part), {});
+      for (GraspClass& c : out[pg.part]) c = picked_from_above(classes, c.blockers, R_WA, removal_A);
     }
     if (out[pg.part].empty()) why[pg.part] = tray.grasps.empty() ? "no grasp usable at any placement" : tray.reason();
   }
@@ -593,7 +601,7 @@ Algorithm2Result run_algorithm2(const geometry::Assembly& assembly, const relati
   grasp_options.placements = options.placements;
   grasp_options.eps_c = options.eps_c;
   std::vector<std::string> grasp_why;
-  result.grasps = grasp_classes(assembly, cell, product_grasps(assembly, cell, all, grasp_options), grasp_why);
+  result.grasps = grasp_classes(assembly, relations, cell, product_grasps(assembly, cell, all, grasp_options), grasp_why);
   for (std::size_t k = 0; k < n; ++k)
     if (!grasp_why[k].empty() && k != assembly.base_index())
       result.warnings.push_back("part '" + assembly.parts[k].name + "': " + grasp_why[k]);
