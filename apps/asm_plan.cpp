@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <tbb/global_control.h>
@@ -16,6 +17,7 @@
 #include "apps/inputs.hpp"
 #include "apps/report/inputs.hpp"
 #include "apps/report/page.hpp"
+#include "apps/trial_limits.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
 #include "geometry/units.hpp"
@@ -39,15 +41,9 @@ struct PlanRun {
   std::size_t threads = 0;
 };
 
-void validate(const PlanRun& o) {
-  motion::check_options(o.motion);
-  if (o.trials.trials < 1) throw InputError("--trials: expected at least 1");
-  if (o.trials.generations < 1) throw InputError("--generations: expected at least 1");
-}
-
 int run_plan(PlanRun& o) {
   const auto started = std::chrono::steady_clock::now();
-  validate(o);
+  motion::check_options(o.motion);
   const std::filesystem::path dir(o.output);
   cli::OutputSet outputs({o.input});
   parallel::on_root([&] {  // the root alone writes: the outputs are its paths
@@ -126,10 +122,12 @@ int main(int argc, char** argv) {
     app.add_option("--iterations", o.motion.iterations, "expansions per motion plan, -1 none")->capture_default_str();
     app.add_option("--time-limit", o.motion.time_limit, "seconds per motion plan (a guard)")->capture_default_str();
     app.add_option("--particles", o.motion.particles, "particles per belief N (SPEC 5.5)")->capture_default_str();
-    app.add_option("--trials", o.trials.trials, "sequencing trials T^i")->capture_default_str();
-    app.add_option("--generations", o.trials.generations, "generations per trial T^g")->capture_default_str();
-    app.add_option("--seed", o.motion.seed, "seed of the motion plans and the trials")->capture_default_str();
-    app.add_option("--threads", o.threads, "worker threads (default: all cores); results do not depend on it");
+    cli::add_whole_number(app, "--trials", o.trials.trials, 1, cli::kMaxTrials, "sequencing trials T^i");
+    cli::add_whole_number(app, "--generations", o.trials.generations, 1, cli::kMaxGenerations, "generations per trial T^g");
+    cli::add_whole_number(app, "--seed", o.motion.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                          "seed of the motion plans and the trials");
+    cli::add_whole_number(app, "--threads", o.threads, 1, cli::kMaxThreads, "worker threads (default: all cores); results do not depend on it")
+        ->default_str("");
     if (!cli::parse(app, argc, argv)) return 0;
     o.trials.seed = o.motion.seed;
     return cli::run_plan(o);

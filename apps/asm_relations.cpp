@@ -36,7 +36,7 @@ struct Options {
   std::optional<std::string> output, csv_dir, dot_file, compare_csv, unit, deflection;
   std::string method = "table", frame = "contact";
   std::optional<double> tolerance;
-  std::optional<int> threads;
+  std::size_t threads = 0;  ///< 0: oneTBB's default
   bool compare = false, inspect = false, json = false;
 };
 
@@ -61,16 +61,11 @@ geometry::Deflection deflection_of(const Options& o) {
 
 geometry::LoadOptions load_options(const Options& o) { return {o.unit, deflection_of(o)}; }
 
-/// More worker threads than this is a typo, not a machine (oneTBB would try to start them).
-constexpr int kMaxThreads = 4096;
-
 /// Options CLI11 cannot check alone; thrown before anything is read, so nothing is written.
 void validate(const Options& o, std::size_t input_count) {
   deflection_of(o);
   if (o.tolerance && !(std::isfinite(*o.tolerance) && *o.tolerance > 0.0))
     throw InputError("--tolerance must be a positive number in the input's unit, not " + shortest(*o.tolerance));
-  if (o.threads && (*o.threads < 1 || *o.threads > kMaxThreads))
-    throw InputError("--threads must be in 1.." + std::to_string(kMaxThreads) + ", not " + std::to_string(*o.threads));
   if (input_count > 1) {
     if (o.output) throw InputError("-o writes one relations.json; " + std::to_string(input_count) + " inputs given");
     if (o.csv_dir) throw InputError("--csv writes one assembly's matrices; " + std::to_string(input_count) + " inputs given");
@@ -261,7 +256,7 @@ int main(int argc, char** argv) {
     app.add_option("--tolerance", o.tolerance, "contact tolerance eps in the input's unit (default: SPEC 3, 0.1 % of the assembly's bounding-box diagonal)");
     app.add_option("--frame", o.frame, "frame of the 12 elementary motions: contact (default) or world")
         ->check(CLI::IsMember({"contact", "world"}));
-    app.add_option("--threads", o.threads, "worker threads (default: all cores)");
+    cli::add_whole_number(app, "--threads", o.threads, 1, cli::kMaxThreads, "worker threads (default: all cores)")->default_str("");
     auto* compare = app.add_flag("--compare", o.compare,
                                  "print table vs kinematic DoC per contacting pair and per category, over all inputs");
     app.add_option("--compare-csv", o.compare_csv, "with --compare: write the pairs as CSV (summary beside it)")
@@ -280,9 +275,7 @@ int main(int argc, char** argv) {
     validate(o, inputs.size());
     cli::OutputSet outputs = claim_outputs(o, inputs);
     std::unique_ptr<tbb::global_control> threads;
-    if (o.threads)
-      threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                      static_cast<std::size_t>(*o.threads));
+    if (o.threads > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
     return o.inspect ? run_inspect(inputs, o) : run_analysis(inputs, o, outputs);
   });
 }

@@ -27,7 +27,6 @@ using namespace asmplan::sequencing;
 using cli::kMaxEvaluationsPerTrial;
 using cli::kMaxGenerations;
 using cli::kMaxPopulation;
-using cli::kMaxThreads;
 using cli::kMaxTrials;
 
 Algorithm parse_algorithm(const std::string& text) {
@@ -49,17 +48,8 @@ Feasibility parse_feasibility(const std::string& text) {
   throw InputError("--feasibility: unknown mode \"" + text + "\", expected strict or pairwise");
 }
 
-/// The numeric options as typed: CLI11 would wrap "-1" into an unsigned and round "1e20".
-struct NumericOptions {
-  std::string trials, generations, population, seed, threads;
-};
-
-void apply_numeric_options(const NumericOptions& text, TrialOptions& options) {
-  options.trials = cli::whole_number("--trials", text.trials, 1, kMaxTrials);
-  options.generations = cli::whole_number("--generations", text.generations, 1, kMaxGenerations);
-  options.population = cli::whole_number("--population", text.population, 4, kMaxPopulation);
-  options.seed = cli::whole_number("--seed", text.seed, 0, std::numeric_limits<std::uint64_t>::max());
-  if (!text.threads.empty()) options.threads = cli::whole_number("--threads", text.threads, 1, kMaxThreads);
+/// The bound no single option carries: one trial's evaluations.
+void check_evaluations(const TrialOptions& options) {
   if (options.generations * options.population > kMaxEvaluationsPerTrial)
     throw InputError("--generations x --population is " + std::to_string(options.generations * options.population) +
                      " evaluations per trial, more than " + std::to_string(kMaxEvaluationsPerTrial) + " (one trial would run for hours)");
@@ -110,29 +100,28 @@ int run(int argc, char** argv) {
   CLI::App app{"asm-sequence: optimised assembly orders (NSGA-III with CCGI) from a relations.json"};
   std::string input, output, pareto, compare, algorithm = "nsga3", init = "ccgi", objectives = "d,e", feasibility = "strict";
   TrialOptions options;
-  NumericOptions numbers{std::to_string(options.trials), std::to_string(options.generations),
-                         std::to_string(options.population), std::to_string(options.seed), ""};
   app.add_option("relations", input, "relations.json (asm-relations output or hand-written)")->required();
   app.add_option("-o,--output", output, "plan.json to write (default: standard output)");
   app.add_option("--pareto", pareto, "pareto.csv to write: the non-dominated available orders of all trials");
   app.add_option("--compare-algorithms", compare,
                  "asmplan.comparison file to write: the available rate of nsga3, nsga2 and mopso run with the same options");
-  app.add_option("--trials", numbers.trials, "independent trials T^i")->capture_default_str();
-  app.add_option("--generations", numbers.generations, "generations per trial T^g")->capture_default_str();
-  app.add_option("--population", numbers.population, "population (swarm) size")->capture_default_str();
+  cli::add_whole_number(app, "--trials", options.trials, 1, kMaxTrials, "independent trials T^i");
+  cli::add_whole_number(app, "--generations", options.generations, 1, kMaxGenerations, "generations per trial T^g");
+  cli::add_whole_number(app, "--population", options.population, 4, kMaxPopulation, "population (swarm) size");
   app.add_option("--algorithm", algorithm, "nsga3 | nsga2 | mopso")->capture_default_str();
   app.add_option("--init", init, "initial population: ccgi | random")->capture_default_str();
   app.add_option("--objectives", objectives, "objectives to minimise: any of d,e,u")->capture_default_str();
   app.add_option("--feasibility", feasibility, "sequence and motion feasibility: strict | pairwise")->capture_default_str();
-  app.add_option("--seed", numbers.seed, "seed; trial t runs from (seed, t)")->capture_default_str();
-  app.add_option("--threads", numbers.threads, "worker threads (default: all cores); results do not depend on it");
+  cli::add_whole_number(app, "--seed", options.seed, 0, std::numeric_limits<std::uint64_t>::max(), "seed; trial t runs from (seed, t)");
+  cli::add_whole_number(app, "--threads", options.threads, 1, cli::kMaxThreads, "worker threads (default: all cores); results do not depend on it")
+      ->default_str("");
   std::string checkpoint;
   app.add_option("--checkpoint", checkpoint, "file recording finished trials; a run started again with it resumes");
   if (!cli::parse(app, argc, argv)) return 0;
 
   options.algorithm = parse_algorithm(algorithm);
   options.init = parse_init(init);
-  apply_numeric_options(numbers, options);
+  check_evaluations(options);
   // Checked before the run: an output that is the input or the other output, or cannot be written.
   cli::OutputSet outputs({input});
   parallel::on_root([&] {  // the root alone writes: the outputs are its paths

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <system_error>
+#include <type_traits>
 
 #include "geometry/errors.hpp"
 #include "parallel/jobs.hpp"
@@ -53,6 +54,18 @@ std::uint64_t whole_number(const std::string& option, const std::string& text, s
     throw InputError(option + " must be a whole number in " + std::to_string(low) + ".." + std::to_string(high) + ", not '" +
                      text + "'");
   return value;
+}
+
+static_assert(std::is_same_v<std::size_t, std::uint64_t>, "add_whole_number serves size_t and uint64_t options alike");
+
+CLI::Option* add_whole_number(CLI::App& app, const std::string& name, std::uint64_t& target, std::uint64_t low,
+                              std::uint64_t high, const std::string& description) {
+  const std::string option = name.substr(name.rfind(',') + 1);  // the long name, as the messages call it
+  return app
+      .add_option_function<std::string>(
+          name, [&target, option, low, high](const std::string& text) { target = whole_number(option, text, low, high); },
+          description)
+      ->default_str(std::to_string(target));
 }
 
 namespace {

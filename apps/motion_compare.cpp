@@ -35,11 +35,19 @@ namespace {
 /// Fig. 7's planners, the report's proposal first.
 constexpr const char* kDefaultPlanners = "concerrt,cerrt,rrt,rrtconnect,rrtstar,rrtstarconnect";
 
+/// The comparison's default trials: 100 x 200, asm-plan's (the report's Fig. 7 orders).
+sequencing::TrialOptions fig7_trials() {
+  sequencing::TrialOptions t;
+  t.trials = 100;
+  t.generations = 200;
+  return t;
+}
+
 struct CompareOptions {
   std::string input, relations, cell, output, planners = kDefaultPlanners;
   std::optional<std::string> unit;
   motion::Algorithm2Options algorithm;
-  std::string trials = "100", generations = "200", threads;  // checked as whole numbers (asm-sequence's rules)
+  sequencing::TrialOptions trials = fig7_trials();
 };
 
 /// `--planners a,b,c`: known, distinct, at least one.
@@ -78,10 +86,7 @@ int run_compare(const CompareOptions& o) {
     checked.planner = planner;
     motion::check_options(checked);
   }
-  sequencing::TrialOptions trials;
-  trials.trials = whole_number("--trials", o.trials, 1, kMaxTrials);
-  trials.generations = whole_number("--generations", o.generations, 1, kMaxGenerations);
-  if (!o.threads.empty()) trials.threads = whole_number("--threads", o.threads, 1, kMaxThreads);
+  sequencing::TrialOptions trials = o.trials;
   trials.seed = o.algorithm.seed;  // one --seed for plans and trials, as asm-plan
   OutputSet outputs({o.input});
   outputs.add_inputs({o.relations}, "--relations");
@@ -145,9 +150,10 @@ Subcommand add_compare_command(CLI::App& parent) {
   app->add_option("--unit", o->unit, "the input's unit when its files do not say: m, cm, mm, in");
   app->add_option("--planners", o->planners, "planners to compare, comma-separated")->capture_default_str();
   add_algorithm2_options(*app, o->algorithm);
-  app->add_option("--trials", o->trials, "sequencing trials T^i per planner")->capture_default_str();
-  app->add_option("--generations", o->generations, "generations per trial T^g")->capture_default_str();
-  app->add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
+  add_whole_number(*app, "--trials", o->trials.trials, 1, kMaxTrials, "sequencing trials T^i per planner");
+  add_whole_number(*app, "--generations", o->trials.generations, 1, kMaxGenerations, "generations per trial T^g");
+  add_whole_number(*app, "--threads", o->trials.threads, 1, kMaxThreads, "worker threads (default: all cores); results do not depend on it")
+      ->default_str("");
   app->add_option("-o,--output", o->output, "asmplan.planner_comparison file to write")->required();
   return {app, [o] { return run_compare(*o); }};
 }

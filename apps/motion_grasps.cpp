@@ -216,7 +216,8 @@ Subcommand add_grasps_command(CLI::App& parent) {
   app->add_option("--part", o->parts, "only these parts (repeatable; default: all)");
   app->add_option("--placements", o->placements, "fixture placements N^f (SPEC 5.3)")->capture_default_str();
   app->add_option("--unit", o->unit, "the input's unit when its files do not say: m, cm, mm, in");
-  app->add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
+  add_whole_number(*app, "--threads", o->threads, 1, kMaxThreads, "worker threads (default: all cores); results do not depend on it")
+      ->default_str("");
   app->add_option("--write-cell", o->write_cell, "also write the cell used (the default one, or --cell) as asmplan.cell");
   app->add_option("-o,--output", o->output, "grasps.json to write (asmplan.grasps)")->required();
   return {app, [o] { return run_grasps(*o); }};

@@ -32,7 +32,7 @@ struct PlanOptions {
   double gamma = -1.0;  // < 0: the task's gamma (SPEC 5.8); --gamma's callback checks what is given
   int particles = 20;
   double time_limit = 10.0;
-  std::string seed = "1";  // as typed: CLI11 would wrap "-1" into an unsigned
+  std::uint64_t seed = 1;
 };
 
 int part_index(const geometry::Assembly& a, const std::string& name, const std::string& option) {
@@ -102,7 +102,6 @@ std::string summary(const PlanOptions& o, const motion::Policy& policy, const mo
 
 int run_plan(const PlanOptions& o) {
   validate(o);
-  const std::uint64_t seed = whole_number("--seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max());
   cli::OutputSet outputs({o.input});
   outputs.claim(o.output, "-o");
   const geometry::Assembly assembly = geometry::load_assembly(o.input);
@@ -113,12 +112,12 @@ int run_plan(const PlanOptions& o) {
     std::cerr << "asm-motion: warning: the start pose of " << o.part << " collides (asm-motion data does not plan such a task)\n";
   if (o.gamma >= 0.0) problem.gamma = o.gamma;
   problem.particles = o.particles;
-  problem.seed = seed;
+  problem.seed = o.seed;
   auto planner = motion::make_planner(o.planner);
   planner->setup(problem);
   const motion::Policy policy = planner->solve(motion::Termination::seconds(o.time_limit));
   const motion::PolicyScore s = motion::score(policy, problem.gamma, problem.rho);
-  const motion::PolicyHeader header{o.input, o.part, o.task, o.placement, problem.gamma, o.particles, seed};
+  const motion::PolicyHeader header{o.input, o.part, o.task, o.placement, problem.gamma, o.particles, o.seed};
   outputs.set(o.output, motion::policy_json(header, policy, s));
   outputs.commit();
   std::cout << summary(o, policy, s);
@@ -147,7 +146,7 @@ Subcommand add_plan_command(CLI::App& parent) {
       "CERRT weight in [0, 1] (default: the task's, SPEC 5.8)");
   app->add_option("--particles", o->particles, "particles per belief N")->capture_default_str();
   app->add_option("--time-limit", o->time_limit, "seconds")->capture_default_str();
-  app->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  add_whole_number(*app, "--seed", o->seed, 0, std::numeric_limits<std::uint64_t>::max(), "random seed");
   app->add_option("-o,--output", o->output, "policy.json to write")->required();
   return {app, [o] { return run_plan(*o); }};
 }

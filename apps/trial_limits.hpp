@@ -13,7 +13,6 @@ inline constexpr std::uint64_t kMaxTrials = 100000;  // every trial keeps its Pa
 inline constexpr std::uint64_t kMaxGenerations = 1000000;
 inline constexpr std::uint64_t kMaxPopulation = 100000;
 inline constexpr std::uint64_t kMaxEvaluationsPerTrial = 1000000000;  ///< generations x population
-inline constexpr std::uint64_t kMaxThreads = 4096;
 
 /// One stderr line per finished trial: `prefix` ("asm-sequence: ", "asm-motion: rrt: ") then
 /// "done/total trials, x.x % available".

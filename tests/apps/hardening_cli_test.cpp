@@ -144,7 +144,7 @@ TEST_F(RelationsHardening, ToleranceBeyondTheAssemblyIsRefused) {
   expect_bad_input("two.json --tolerance 1e308 -o r.json", "--tolerance 1e+308 is not smaller than the whole assembly (41.2311 mm across)");
   expect_bad_input("two.json --tolerance 42 -o r.json", "--tolerance 42 is not smaller than the whole assembly");
   ASSERT_EQ(run("two.json --tolerance 41 -o r.json").exit_code, 0);
-  expect_bad_input("two.json --threads 100000", "--threads must be in 1..4096, not 100000");
+  expect_bad_input("two.json --threads 100000", "--threads must be a whole number in 1..4096, not '100000'");
 }
 
 TEST_F(RelationsHardening, ManifestsSayWhatIsWrongWhereItIs) {

@@ -127,6 +127,9 @@ TEST_F(MotionCli, BadInputExitsTwoWithOneLine) {
   input("cell.json", R"({"format": "asmplan.cell", "version": 2})");
   expect_bad_input("grasps " + chainsaw() + " --part P2 --cell cell.json -o g.json", "cell.json: version: unsupported version 2");
   expect_bad_input("grasps " + chainsaw() + " --relations " + chainsaw_like() + " -o g.json", "--relations: part 'body'");
+  expect_bad_input("grasps " + chainsaw() + " --threads -1 -o g.json", "--threads must be a whole number in 1..4096, not '-1'");
+  expect_bad_input("data " + chainsaw() + " --relations r.json --threads -2 -o r2.json", "--threads must be a whole number in 1..4096, not '-2'");
+  expect_bad_input("data " + chainsaw() + " --relations r.json --seed 1.5 -o r2.json", "--seed must be a whole number");
   expect_bad_input("grasps", "");
   expect_bad_input("", "");
 }

@@ -60,5 +60,16 @@ TEST_F(PlanCli, BadInputExitsTwoAndWritesNothing) {
   expect_bad_input(quoted(kDatasets / "step" / "plate_bolts" / "plate_bolts.step") + " -o out --iterations 0", "--iterations");
 }
 
+TEST_F(PlanCli, NumericOptionsAreRangeCheckedBeforeAnyWork) {
+  // CLI11 wrapped "-1" into 2^64 - 1: asm-plan then planned every motion for twenty minutes before
+  // it tried to allocate 2^64 trials.
+  const std::string step = quoted(kDatasets / "step" / "plate_bolts" / "plate_bolts.step");
+  expect_bad_input(step + " -o out --trials -1", "--trials must be a whole number in 1..100000, not '-1'");
+  expect_bad_input(step + " -o out --generations 1e20", "--generations must be a whole number in 1..1000000, not '1e20'");
+  expect_bad_input(step + " -o out --seed -1", "--seed must be a whole number in 0..18446744073709551615, not '-1'");
+  expect_bad_input(step + " -o out --threads -1", "--threads must be a whole number in 1..4096, not '-1'");
+  expect_bad_input(step + " -o out --threads 0", "--threads must be a whole number in 1..4096, not '0'");
+}
+
 }  // namespace
 }  // namespace asmplan::cli_testing
