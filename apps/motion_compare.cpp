@@ -89,9 +89,11 @@ int run_compare(const CompareOptions& o) {
   sequencing::TrialOptions trials = o.trials;
   trials.seed = o.algorithm.seed;  // one --seed for plans and trials, as asm-plan
   OutputSet outputs({o.input});
-  outputs.add_inputs({o.relations}, "--relations");
-  if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
-  outputs.claim(o.output, "-o");
+  parallel::on_root([&] {  // the root alone writes: the outputs are its paths
+    outputs.add_inputs({o.relations}, "--relations");
+    if (!o.cell.empty()) outputs.add_inputs({o.cell}, "--cell");
+    outputs.claim(o.output, "-o");
+  });
   std::optional<tbb::global_control> threads;
   if (trials.threads > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, trials.threads);
 
