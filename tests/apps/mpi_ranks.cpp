@@ -138,6 +138,15 @@ class RootReads : public MpiRuns {
     return run("--oversubscribe --allow-run-as-root -np 1 --wdir " + quoted(work("a")) + " " + arguments + " : -np 1 --wdir " +
                quoted(work("b")) + " " + arguments);
   }
+  /// `command` + "one.json" alone in `a`, then `command` + "two.json" split over `a` and `b`: the
+  /// same bytes, and nothing written in `b`.
+  void expect_split_equals_alone(const std::string& command) const {
+    ASSERT_EQ(alone_in_a(command + "one.json"), 0) << command;
+    const Result r = split(command + "two.json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(same_text(work("a/one.json"), work("a/two.json"))) << command;
+    EXPECT_TRUE(fs::is_empty(work("b"))) << command;
+  }
 };
 
 TEST_F(RootReads, OutputsEqualTheOneProcessRunWithInputsOnRankZerosFolderOnly) {
@@ -146,19 +155,10 @@ TEST_F(RootReads, OutputsEqualTheOneProcessRunWithInputsOnRankZerosFolderOnly) {
   const std::string data = tool("asm-motion") +
                            " data chainsaw/assembly.json --relations relations.json --cell cell.json --planner rrtconnect "
                            "--max-context 1 --placements 1 --iterations 60 --time-limit 60 --threads 1 -o ";
-  ASSERT_EQ(alone_in_a(data + "one.json"), 0);
-  const Result motion = split(data + "two.json");
-  ASSERT_EQ(motion.exit_code, 0) << motion.err;
-  EXPECT_TRUE(same_text(work("a/one.json"), work("a/two.json")));
+  expect_split_equals_alone(data);
   EXPECT_NE(slurp(work("a/one.json")).find("\"motion\""), std::string::npos);
-
-  const std::string sequence = tool("asm-sequence") + " one.json --trials 6 --generations 20 --threads 1 -o ";
-  ASSERT_EQ(alone_in_a(sequence + "plan_one.json"), 0);
-  const Result plan = split(sequence + "plan_two.json");
-  ASSERT_EQ(plan.exit_code, 0) << plan.err;
-  EXPECT_TRUE(same_text(work("a/plan_one.json"), work("a/plan_two.json")));
-  // Rank 1 wrote nothing in its own folder.
-  EXPECT_TRUE(fs::is_empty(work("b")));
+  fs::rename(work("a/one.json"), work("a/motion.json"));
+  expect_split_equals_alone(tool("asm-sequence") + " motion.json --trials 6 --generations 20 --threads 1 -o ");
 }
 
 TEST_F(RootReads, ACellsUrdfArmIsReadOnRankZeroOnly) {
@@ -172,12 +172,7 @@ TEST_F(RootReads, ACellsUrdfArmIsReadOnRankZeroOnly) {
   cell.replace(model, std::string("\"model\": \"panda\"").size(),
                "\"model\": \"urdf\", \"urdf\": \"panda_dh.urdf\", \"base_link\": \"panda_link0\", \"tip_link\": \"panda_link8\"");
   std::ofstream(work("a/cell.json")) << cell;
-  const std::string grasps = tool("asm-motion") + " grasps chainsaw/assembly.json --cell cell.json --placements 1 --threads 1 -o ";
-  ASSERT_EQ(alone_in_a(grasps + "one.json"), 0);
-  const Result r = split(grasps + "two.json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(same_text(work("a/one.json"), work("a/two.json")));
-  EXPECT_TRUE(fs::is_empty(work("b")));
+  expect_split_equals_alone(tool("asm-motion") + " grasps chainsaw/assembly.json --cell cell.json --placements 1 --threads 1 -o ");
 }
 
 TEST_F(RootReads, ABadInputOnRankZeroEndsBothRanksWithOneLine) {
