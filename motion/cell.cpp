@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geometry/primitives.hpp"
+#include "motion/grasps.hpp"
 #include "motion/placements.hpp"
 
 namespace asmplan::motion {
@@ -78,10 +79,37 @@ bool same_shape(const geometry::Part& a, const geometry::Part& b) {
   return true;
 }
 
-/// A tray for `members` (identical parts) in a grid, each resting in its assembled orientation.
+/**
+ * The orientation a part lies in its tray, as a rotation of its assembled frame A (SPEC 5.1 leaves
+ * the resting pose to the cell). Fasteners stand head up, their screwdriver approach (SPEC 5.2)
+ * pointing down, as a fastener tray holds them whatever way the CAD model points: a bolt lying
+ * on its side in a pocket cannot be taken along its axis (the screwdriver would meet the tray wall
+ * and the table), and a product exported with y or x up has every bolt lying. Other parts lie as
+ * assembled, so a gripper's grasps there are the ones the assembled product shows.
+ */
+Eigen::Matrix3d tray_rotation(const geometry::Part& part) {
+  if (tool_for(part.label) != Tool::screwdriver) return Eigen::Matrix3d::Identity();
+  const std::vector<Grasp> poses = screwdriver_poses(part);
+  if (poses.empty()) return Eigen::Matrix3d::Identity();
+  const Vector3d approach = poses.front().T_AG.linear().col(2);  // TCP z: from the head into the part
+  constexpr double kStanding = 1e-6;  // rad: an axis fitted to a tessellated shank is off vertical by rounding only
+  if (approach.dot(-Vector3d::UnitZ()) >= std::cos(kStanding)) return Eigen::Matrix3d::Identity();
+  return Eigen::Quaterniond::FromTwoVectors(approach, -Vector3d::UnitZ()).toRotationMatrix();
+}
+
+/// The part's box after `R` (its assembled box when R is the identity).
+Eigen::AlignedBox3d rotated_box(const geometry::Part& part, const Eigen::Matrix3d& R) {
+  if (R.isIdentity(0.0)) return part.bbox;
+  Eigen::AlignedBox3d box;
+  for (const Vector3d& v : part.mesh.vertices) box.extend(R * v);
+  return box;
+}
+
+/// A tray for `members` (identical parts) in a grid, each resting as tray_rotation says.
 Tray grid_tray(const geometry::Assembly& assembly, const std::vector<std::size_t>& members) {
   const geometry::Part& first = assembly.parts[members.front()];
-  const Vector3d size = first.bbox.sizes();
+  const Eigen::Matrix3d R = tray_rotation(first);
+  const Vector3d size = rotated_box(first, R).sizes();
   const auto columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(members.size()))));
   const auto rows = static_cast<int>((members.size() + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
   Tray tray;
@@ -97,8 +125,11 @@ Tray grid_tray(const geometry::Assembly& assembly, const std::vector<std::size_t
     const auto row = static_cast<int>(k / static_cast<std::size_t>(columns));
     const Vector3d slot(-0.5 * tray.pocket.x() + kPocketClearance + column * pitch_x + 0.5 * size.x(),
                         -0.5 * tray.pocket.y() + kPocketClearance + row * pitch_y + 0.5 * size.y(), 0.0);
-    const Vector3d bottom_centre(part.bbox.center().x(), part.bbox.center().y(), part.bbox.min().z());
-    tray.parts.push_back({part.name, translation(slot - bottom_centre)});
+    const Eigen::AlignedBox3d box = rotated_box(part, R);
+    const Vector3d bottom_centre(box.center().x(), box.center().y(), box.min().z());
+    Isometry3d T_TA = translation(slot - bottom_centre);
+    T_TA.linear() = R;
+    tray.parts.push_back({part.name, T_TA});
   }
   return tray;
 }

@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <numbers>
 #include <tbb/global_control.h>
 
 #include "geometry/load.hpp"
+#include "geometry/mass_properties.hpp"
 #include "motion/reach.hpp"
 #include "motion/urdf_arm.hpp"
 
@@ -37,6 +39,42 @@ std::size_t index_of(const geometry::Assembly& a, const std::string& name) {
 const ProductGrasps& chainsaw_grasps() {
   static const ProductGrasps grasps = product_grasps(chainsaw(), default_cell(chainsaw()), all_parts(chainsaw()));
   return grasps;
+}
+
+/// The chainsaw as a CAD system exporting it with y up would: every mesh turned 90 degrees about x.
+geometry::Assembly chainsaw_y_up() {
+  geometry::Assembly a = chainsaw();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (geometry::Part& p : a.parts) {
+    for (Eigen::Vector3d& v : p.mesh.vertices) v = R * v;
+    p.mass = geometry::mass_properties(p.mesh);
+    p.bbox = geometry::bounding_box(p.mesh);
+  }
+  return a;
+}
+
+TEST(ProductGrasps, BoltsOfAProductExportedYUpStandHeadUpInTheirTraysAndCanBePicked) {
+  // Lying in its tray as assembled, a bolt of the y-up export lay on its side: the screwdriver,
+  // which takes it along its axis from the head, met the tray and the table in all 8 poses.
+  const geometry::Assembly a = chainsaw_y_up();
+  const Cell cell = default_cell(a);
+  const std::vector<std::size_t> bolts{index_of(a, "P4"), index_of(a, "P9")};
+  ProductGraspOptions options;
+  options.placements = 1;
+  const ProductGrasps g = product_grasps(a, cell, bolts, options);
+  for (const PartGrasps& p : g.parts) {
+    const geometry::Part& bolt = a.parts[p.part];
+    EXPECT_EQ(p.feasible_count(0), 8) << bolt.name << " in its tray";
+    Eigen::Isometry3d T_TA;
+    const int tray = cell.tray_of(bolt.name, &T_TA);
+    ASSERT_GE(tray, 0);
+    const Eigen::Isometry3d T_WA = cell.trays[static_cast<std::size_t>(tray)].T_WT * T_TA;
+    // Head to tip (assembled: +y, from the head's top at y = -68 to the tip at y = -38) points straight down.
+    EXPECT_NEAR((T_WA.linear() * Eigen::Vector3d::UnitY()).dot(-Eigen::Vector3d::UnitZ()), 1.0, 1e-9) << bolt.name;
+  }
+  // Exported z up, nothing turns: every part lies in its tray as assembled.
+  for (const Tray& t : default_cell(chainsaw()).trays)
+    for (const TrayPart& p : t.parts) EXPECT_TRUE(p.T_TA.linear().isIdentity(0.0)) << p.part;
 }
 
 TEST(ProductGrasps, ContextsArePickThenEveryPlacement) {
