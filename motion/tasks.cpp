@@ -36,6 +36,22 @@ double engagement(const CollisionWorld& world, const MovingBody& body, const geo
   return width;
 }
 
+/// The assembly task's goal: the assembled pose (identity), except for a fastener that interferes
+/// with the subassembly there: cosmetic threads (SPEC 3: a bolt at its major diameter in a nut's
+/// or a tapped hole's bore at the minor one) overlap by the thread's depth, which no straight
+/// motion ends in. The fastener is then placed where its thread engages, the first contact of the
+/// straight insertion from `start` (Sweep::t_stop), and the screwdriver turns it home from there
+/// along its axis, the way the relations free it (removal.hpp).
+Eigen::Isometry3d thread_engagement(const CollisionWorld& world, const MovingBody& body, const geometry::Part& part,
+                                    const Eigen::Isometry3d& start) {
+  const Eigen::Isometry3d assembled = Eigen::Isometry3d::Identity();
+  if (!geometry::is_threaded(part.label) || !world.colliding(body, assembled)) return assembled;
+  const Sweep sweep = world.first_contact(body, start, assembled.translation() - start.translation());
+  Eigen::Isometry3d goal = start;
+  goal.translation() += sweep.t_stop * (assembled.translation() - start.translation());
+  return goal;
+}
+
 /// The box of `box` moved by T (its eight corners).
 Eigen::AlignedBox3d posed_box(const Eigen::AlignedBox3d& box, const Eigen::Isometry3d& T) {
   Eigen::AlignedBox3d out;
@@ -184,6 +200,7 @@ PlanningProblem assembly_task(const geometry::Assembly& assembly, int part, cons
   p.rho = 0.5 * moving.bbox.sizes().norm();
   const double slack = start_slack(p.noise, p.rho, p.world->eps_c());
   p.start.translation() = -u * (engagement(*p.world, p.body, moving, box, u, slack) + options.clearance);
+  p.goal = thread_engagement(*p.world, p.body, moving, p.start);
   // The workspace bounds the body frame's origin: around both poses and the subassembly.
   Eigen::AlignedBox3d workspace(p.start.translation(), p.start.translation());
   workspace.extend(Eigen::Vector3d::Zero());

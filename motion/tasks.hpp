@@ -33,7 +33,9 @@ struct TaskWorld {
 /**
  * The assembly task (SPEC 5.8) of part `part` into the parts with present[i] set, all at their
  * assembled poses in A (= W here): the moving body is the part, the goal its assembled pose
- * (identity), the goal contact state its contacts there, the start the pre-insertion pose (the
+ * (identity; for a screw, bolt or nut that interferes there, as cosmetic threads do, where its
+ * thread engages: the first contact of the straight insertion), the goal contact state its
+ * contacts there, the start the pre-insertion pose (the
  * assembled pose moved against `insertion`, by steps of 0.5 mm, until the part is out of its fit:
  * clear of the subassembly by the initial belief's 2-sigma reach plus eps_c; then by `clearance`
  * more; when the straight way out collides first, the start is where it does plus `clearance`,
