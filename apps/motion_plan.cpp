@@ -15,11 +15,14 @@
 #include "apps/motion_commands.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
+#include "geometry/units.hpp"
+#include "motion/algorithm2.hpp"
 #include "motion/cell.hpp"
 #include "motion/placements.hpp"
 #include "motion/policy_io.hpp"
 #include "motion/tasks.hpp"
 #include "motion/uncertainty.hpp"
+#include "relations/analyze.hpp"
 
 namespace asmplan::cli {
 
@@ -75,18 +78,29 @@ motion::Grasp chosen_grasp(const PlanOptions& o, const geometry::Part& part, con
   return candidates[static_cast<std::size_t>(o.grasp)];
 }
 
-/// The task of SPEC 5.8 that --task names; pick and transport in the default cell.
+/// The task of SPEC 5.8 that --task names, built as Algorithm 2 builds it (the insertion from the
+/// relations' removal directions, eps_c the relations tolerance: subassembly_task_options); pick
+/// and transport in the default cell.
 motion::PlanningProblem task_problem(const PlanOptions& o, const geometry::Assembly& assembly, int moving,
                                      motion::TaskWorld& world) {
   const std::vector<bool> present = present_parts(assembly, o, moving);
-  if (o.task == "assembly") return motion::assembly_task(assembly, moving, present, {}, world);
+  std::vector<int> with;
+  for (std::size_t i = 0; i < present.size(); ++i)
+    if (present[i]) with.push_back(static_cast<int>(i));
+  const relations::RelationSet relations = relations::analyze(assembly, {});
+  // SPEC 5.4: the motion worlds' eps_c is the relations tolerance, as in asm-plan and asm-motion data.
+  const double eps_c = relations.tolerance * geometry::millimetres_per_unit(relations.unit).value_or(1.0);
+  const motion::AssemblyTaskOptions assembly_options = motion::subassembly_task_options(relations, moving, with, eps_c);
+  if (o.task == "assembly") return motion::assembly_task(assembly, moving, present, assembly_options, world);
   const motion::Cell cell = motion::default_cell(assembly);
   const motion::Grasp grasp = chosen_grasp(o, assembly.parts[static_cast<std::size_t>(moving)], cell);
-  if (o.task == "pick") return motion::pick_task(assembly, cell, moving, grasp, {}, world);
+  motion::ToolTaskOptions tool_options;
+  tool_options.eps_c = eps_c;
+  if (o.task == "pick") return motion::pick_task(assembly, cell, moving, grasp, tool_options, world);
   const auto count = motion::placements(assembly.parts[assembly.base_index()], o.placement + 1).size();
   if (static_cast<std::size_t>(o.placement) >= count)
     throw InputError("--placement: the base part has " + std::to_string(count) + " placements, no " + std::to_string(o.placement));
-  return motion::transport_task(assembly, cell, moving, grasp, present, o.placement, {}, {}, world);
+  return motion::transport_task(assembly, cell, moving, grasp, present, o.placement, assembly_options, tool_options, world);
 }
 
 std::string summary(const PlanOptions& o, const motion::Policy& policy, const motion::PolicyScore& s) {
@@ -109,8 +123,8 @@ int run_plan(const PlanOptions& o) {
   const int moving = part_index(assembly, o.part, "--part");
   motion::TaskWorld world;
   motion::PlanningProblem problem = task_problem(o, assembly, moving, world);
-  if (motion::blocked_start(problem))
-    std::cerr << "asm-motion: warning: the start pose of " << o.part << " collides (asm-motion data does not plan such a task)\n";
+  if (const std::string end = motion::colliding_end(problem); !end.empty())
+    std::cerr << "asm-motion: warning: the " << end << " pose of " << o.part << " collides (asm-motion data does not plan such a task)\n";
   if (o.gamma >= 0.0) problem.gamma = o.gamma;
   problem.particles = o.particles;
   problem.seed = seed;

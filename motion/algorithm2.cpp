@@ -213,12 +213,8 @@ PlannedToolTask plan_tool_task(const PlanningProblem& problem, int grasp, const 
                                const PolicyHeader& header, const std::string& file) {
   PlannedToolTask out;
   out.grasp = grasp;
-  if (problem.world->colliding(problem.body, problem.start)) {
-    out.why = header.task + ": the start pose collides";
-    return out;
-  }
-  if (problem.world->colliding(problem.body, problem.goal)) {
-    out.why = header.task + ": the goal pose collides";
+  if (const std::string end = colliding_end(problem); !end.empty()) {
+    out.why = header.task + ": the " + end + " pose collides";
     return out;
   }
   const Policy policy = solve_task(problem, options, out.planner);
@@ -299,11 +295,9 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
     if ((job.subset >> j) & 1U) out.with.push_back(context[j]);
   std::vector<bool> present(assembly.parts.size(), false);
   for (int i : out.with) present[static_cast<std::size_t>(i)] = true;
-  AssemblyTaskOptions task;
-  task.insertion = -removal_direction(relations, job.part, out.with);
-  task.eps_c = options.eps_c;
   TaskWorld world;
-  PlanningProblem problem = assembly_task(assembly, job.part, present, task, world);
+  PlanningProblem problem =
+      assembly_task(assembly, job.part, present, subassembly_task_options(relations, job.part, out.with, options.eps_c), world);
   apply_options(problem, options, plan_seed(options.seed, job.part, job.subset));
   // A start inside a present part (the straight approach into the fit is blocked, tasks.hpp) is
   // no plan: planners would only spend their initial belief's redraws and every expansion on it.
@@ -543,6 +537,14 @@ Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int p
     if (std::all_of(present.begin(), present.end(), [&](int i) { return removal.free(i, d); }))
       return removal.directions[d];
   return removal.directions.front();
+}
+
+AssemblyTaskOptions subassembly_task_options(const relations::RelationSet& relations, int part, const std::vector<int>& with,
+                                             double eps_c) {
+  AssemblyTaskOptions task;
+  task.insertion = -removal_direction(relations, part, with);
+  task.eps_c = eps_c;
+  return task;
 }
 
 std::vector<int> motion_context(const geometry::Assembly& assembly, const relations::RelationSet& relations, int part,

@@ -19,6 +19,7 @@
 #include "geometry/assembly.hpp"
 #include "motion/cell.hpp"
 #include "motion/grasps.hpp"
+#include "motion/tasks.hpp"
 #include "parallel/jobs.hpp"
 #include "relations/relation_set.hpp"
 
@@ -122,6 +123,13 @@ std::vector<int> motion_context(const geometry::Assembly& assembly, const relati
 /// removal candidates (relations.removal) free from every one of them; the first candidate when
 /// none is; +z when the relations hold no removal data.
 Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int part, const std::vector<int>& present);
+
+/// The options of part k's assembly task into the parts `with` (ascending), the one way Algorithm 2
+/// and asm-motion plan build it: inserted against removal_direction(relations, part, with), so
+/// the pre-insertion pose, and the transport's goal there, lie on the side the part leaves by
+/// (a nut under a plate: below it); eps_c as given (0: each part's default).
+AssemblyTaskOptions subassembly_task_options(const relations::RelationSet& relations, int part, const std::vector<int>& with,
+                                             double eps_c);
 
 /**
  * Algorithm 2 over every part (SPEC 5.8): grasps of every part in its tray and at every placement

@@ -214,4 +214,9 @@ PlanningProblem assembly_task(const geometry::Assembly& assembly, int part, cons
 
 bool blocked_start(const PlanningProblem& problem) { return problem.world->colliding(problem.body, problem.start); }
 
+std::string colliding_end(const PlanningProblem& problem) {
+  if (blocked_start(problem)) return "start";
+  return problem.world->colliding(problem.body, problem.goal) ? "goal" : "";
+}
+
 }  // namespace asmplan::motion

@@ -5,6 +5,7 @@
 /// here the part alone is the moving body, in the product frame A: the tool is not attached to
 /// it yet, and the placement, a rigid turn of everything present, does not change it).
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 #include "geometry/assembly.hpp"
@@ -94,5 +95,10 @@ PlanningProblem transport_task_to(const geometry::Assembly& assembly, const Cell
 /// Whether the problem's start pose collides (the straight approach into the part's fit is
 /// blocked by a present part, assembly_task): no plan can begin there.
 bool blocked_start(const PlanningProblem& problem);
+
+/// Which end of the problem collides, "start" or "goal" (checked in that order), or "" when
+/// neither does: no motion can begin or end there, so Algorithm 2 plans no such picking or
+/// transport task and asm-motion plan warns about it.
+std::string colliding_end(const PlanningProblem& problem);
 
 }  // namespace asmplan::motion

@@ -24,11 +24,13 @@ std::string motor_into_base(const std::string& extra) {
   return "plan " + chainsaw() + " --part P2 --with P1 --planner rrtconnect --time-limit 5 " + extra;
 }
 
+/// Within 1e-6 mm: the task inserts along the relations' removal direction (subassembly_task_options),
+/// a computed unit vector within about 1e-9 of the axis.
 void expect_translation(const json& pose, double x, double y, double z) {
   ASSERT_EQ(pose["translation"].size(), 3U);
-  EXPECT_NEAR(pose["translation"][0].get<double>(), x, 1e-9);
-  EXPECT_NEAR(pose["translation"][1].get<double>(), y, 1e-9);
-  EXPECT_NEAR(pose["translation"][2].get<double>(), z, 1e-9);
+  EXPECT_NEAR(pose["translation"][0].get<double>(), x, 1e-6);
+  EXPECT_NEAR(pose["translation"][1].get<double>(), y, 1e-6);
+  EXPECT_NEAR(pose["translation"][2].get<double>(), z, 1e-6);
 }
 
 void expect_identity_rotation(const json& pose) {
@@ -89,10 +91,11 @@ TEST_F(MotionPlanCli, RrtConnectWritesTheMotorsPolicy) {
   // Start: the boss (z 30..50 in P1's bore, datasets/chainsaw/README.md) leaves the bore after
   // 20 mm; it is out of its fit at the first half-millimetre step whose clearance reaches the start
   // slack 2 sigma_0 + 2 sigma_angle rho + eps_c (motion/tasks.cpp) = 1 + 2 x 0.5 deg x 57.2 mm
-  // (rho = half of P2's box diagonal |(64, 64, 70)|) + 0.572 mm (eps_c, 0.005 x the diagonal)
-  // = 2.57 mm, i.e. 23 mm; plus the 5 mm pre-insertion clearance: z = 28, no contact.
+  // (rho = half of P2's box diagonal |(64, 64, 70)|) + 0.249 mm (eps_c: the relations tolerance,
+  // 0.001 x the chainsaw's diagonal 249.2 mm, as in Algorithm 2) = 2.25 mm, i.e. 22.5 mm; plus
+  // the 5 mm pre-insertion clearance: z = 27.5, no contact.
   const json& start = p["beliefs"][path.front().get<std::size_t>()];
-  expect_translation(start["mean"], 0.0, 0.0, 28.0);
+  expect_translation(start["mean"], 0.0, 0.0, 27.5);
   EXPECT_TRUE(start["particles"][0]["contact"].empty());
   // Goal: the assembled pose, boss in the bore and flange on P1's top face, in contact with P1.
   const json& goal = p["beliefs"][path.back().get<std::size_t>()];
