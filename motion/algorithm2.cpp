@@ -250,11 +250,14 @@ std::vector<PlannedToolTask> plan_transports(const geometry::Assembly& assembly,
   const std::string stem = plan_stem(assembly, plan);
   for (std::size_t g = 0; g < grasps.size(); ++g) {
     const int grasp = static_cast<int>(g);
-    const bool blocked = std::any_of(plan.with.begin(), plan.with.end(), [&](int i) { return has_bit(grasps[g].blockers, i); });
-    if (!plan.solved || blocked) {
+    std::string blockers;  // the present parts the grasp hits, named for the reason
+    for (int i : plan.with)
+      if (has_bit(grasps[g].blockers, i)) blockers += (blockers.empty() ? "" : ", ") + assembly.parts[static_cast<std::size_t>(i)].name;
+    if (!plan.solved || !blockers.empty()) {
       PlannedToolTask skipped;
       skipped.grasp = grasp;
-      skipped.why = plan.solved ? "transport: a present part blocks the grasp" : "transport: the assembly task is not solved";
+      skipped.why = plan.solved ? "transport: a present part blocks the grasp (" + blockers + ")"
+                                : "transport: the assembly task is not solved";
       out.push_back(std::move(skipped));
       continue;
     }
@@ -432,17 +435,22 @@ std::optional<double> best_us(const std::vector<const PlannedToolTask*>& tasks) 
   return best;
 }
 
-/// Why part k has no motion set, from its first failure along pick, assembly, transport.
+/// Why part k has no motion set, from its first failure along pick, assembly, transport. A
+/// transport's failure is told for the solved plan with the most parts present (the last of
+/// them in subset order): the subassembly an order reaches with the part's surroundings in place,
+/// where the empty one's failure (the base is in every order) says least.
 std::string no_set_reason(const std::string& grasp_why, const std::vector<PlannedToolTask>& picks,
                           const std::vector<const PlannedSubassembly*>& plans) {
   if (!grasp_why.empty()) return grasp_why;
   if (std::none_of(picks.begin(), picks.end(), [](const PlannedToolTask& t) { return t.solved; }))
     return "picking failed with every grasp (first: " + picks.front().why + ")";
-  const auto solved = std::find_if(plans.begin(), plans.end(), [](const PlannedSubassembly* p) { return p->solved; });
-  if (solved == plans.end()) return "no assembly task into a subassembly of its context was solved";
+  const PlannedSubassembly* fullest = nullptr;
   for (const PlannedSubassembly* p : plans)
-    for (const PlannedToolTask& t : p->transports)
-      if (p->solved && !t.solved) return "no solved assembly task has a solved transport and pick (first: " + t.why + ")";
+    if (p->solved && (fullest == nullptr || p->with.size() >= fullest->with.size())) fullest = p;
+  if (fullest == nullptr) return "no assembly task into a subassembly of its context was solved";
+  for (const PlannedToolTask& t : fullest->transports)
+    if (!t.solved)
+      return "no solved assembly task has a solved transport and pick (with the most parts present: " + t.why + ")";
   return "no grasp class with a solved pick has a solved transport";
 }
 

@@ -74,7 +74,7 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
   // planned and not even pairwise may C precede P.
   ASSERT_FALSE(r.grasps[P].empty());
   for (const GraspClass& g : r.grasps[P]) EXPECT_TRUE(g.blockers[0] >> C & 1U);
-  EXPECT_EQ(plan_of(r, P, {C}).transports.front().why, "transport: a present part blocks the grasp");
+  EXPECT_EQ(plan_of(r, P, {C}).transports.front().why, "transport: a present part blocks the grasp (C)");
   EXPECT_EQ(r.motion.feasible(C, P), 0);
   EXPECT_EQ(r.motion.feasible(B, P), 1);
   // Picking and transport (SPEC 5.8) planned per grasp class: RRT-Connect solves them in the
