@@ -5,7 +5,9 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "tests/apps/cli_harness.hpp"
 
@@ -55,6 +57,34 @@ TEST_F(StepCli, RodBracketsGoThroughRelationsAndSequence) {
   const auto& order = plan["order"];
   const auto at = [&](const std::string& name) { return std::find(order.begin(), order.end(), name) - order.begin(); };
   EXPECT_GT(at("rod"), std::min(at("bracket_left"), at("bracket_right")));
+}
+
+// plate_bolts through asm-plan: each nut (under the plate, its bore at the minor diameter on its
+// bolt at the major one, SPEC 3's cosmetic threads) is planned onto its bolt, from below, and
+// solved: its assembly task ends where the thread engages (motion/tasks.hpp), where before it
+// ended inside the bolt and no nut could join a subassembly holding its bolt.
+TEST_F(StepCli, PlateBoltsNutsAreAssembledOntoTheirBolts) {
+  const Result r = run(tool("asm-plan"), product("plate_bolts") + " -o out --planner rrtconnect --trials 4 --generations 20");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto relations = nlohmann::json::parse(slurp(work("out/relations.json")));
+  std::vector<std::string> names;
+  for (const auto& p : relations["parts"]) names.push_back(p["name"]);
+  ASSERT_EQ(names, (std::vector<std::string>{"plate", "hex_bolt_M6x18", "hex_nut_M6", "hex_bolt_M6x18_2", "hex_nut_M6_2"}));
+  // Part masks in hex: plate bit 0, the bolts bits 1 and 3, so {plate, its bolt} is 03 and 09.
+  const auto solved_with = [&](int nut) {
+    std::set<std::string> with;
+    for (const auto& entry : relations["motion"]["uncertainty"][static_cast<std::size_t>(nut)]["assembly"]) with.insert(entry["with"]);
+    return with;
+  };
+  EXPECT_EQ(solved_with(2), (std::set<std::string>{"00", "01", "02", "03"}));
+  EXPECT_EQ(solved_with(4), (std::set<std::string>{"00", "01", "08", "09"}));
+  // The same rule for a bolt driven through the plate into a nut already there: every subset of
+  // {plate, its nut} is solved.
+  for (const int bolt : {1, 3}) {
+    std::set<std::string> with;
+    for (const auto& entry : relations["motion"]["uncertainty"][static_cast<std::size_t>(bolt)]["assembly"]) with.insert(entry["with"]);
+    EXPECT_EQ(with.size(), 4U) << bolt;
+  }
 }
 
 TEST_F(StepCli, FixtureProductIsAnalysedInItsInchUnit) {
