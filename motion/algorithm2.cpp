@@ -221,12 +221,8 @@ PlannedToolTask plan_tool_task(const PlanningProblem& problem, int grasp, const 
                                const PolicyHeader& header, const std::string& file) {
   PlannedToolTask out;
   out.grasp = grasp;
-  if (problem.world->colliding(problem.body, problem.start)) {
-    out.why = header.task + ": the start pose collides";
-    return out;
-  }
-  if (problem.world->colliding(problem.body, problem.goal)) {
-    out.why = header.task + ": the goal pose collides";
+  if (const std::string end = colliding_end(problem); !end.empty()) {
+    out.why = header.task + ": the " + end + " pose collides";
     return out;
   }
   const Policy policy = solve_task(problem, options, out.planner);
@@ -262,11 +258,14 @@ std::vector<PlannedToolTask> plan_transports(const geometry::Assembly& assembly,
   const std::string stem = plan_stem(assembly, plan);
   for (std::size_t g = 0; g < grasps.size(); ++g) {
     const int grasp = static_cast<int>(g);
-    const bool blocked = std::any_of(plan.with.begin(), plan.with.end(), [&](int i) { return has_bit(grasps[g].blockers, i); });
-    if (!plan.solved || blocked) {
+    std::string blockers;  // the present parts the grasp hits, named for the reason
+    for (int i : plan.with)
+      if (has_bit(grasps[g].blockers, i)) blockers += (blockers.empty() ? "" : ", ") + assembly.parts[static_cast<std::size_t>(i)].name;
+    if (!plan.solved || !blockers.empty()) {
       PlannedToolTask skipped;
       skipped.grasp = grasp;
-      skipped.why = plan.solved ? "transport: a present part blocks the grasp" : "transport: the assembly task is not solved";
+      skipped.why = plan.solved ? "transport: a present part blocks the grasp (" + blockers + ")"
+                                : "transport: the assembly task is not solved";
       out.push_back(std::move(skipped));
       continue;
     }
@@ -307,11 +306,9 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
     if ((job.subset >> j) & 1U) out.with.push_back(context[j]);
   std::vector<bool> present(assembly.parts.size(), false);
   for (int i : out.with) present[static_cast<std::size_t>(i)] = true;
-  AssemblyTaskOptions task;
-  task.insertion = -removal_direction(relations, job.part, out.with);
-  task.eps_c = options.eps_c;
   TaskWorld world;
-  PlanningProblem problem = assembly_task(assembly, job.part, present, task, world);
+  PlanningProblem problem =
+      assembly_task(assembly, job.part, present, subassembly_task_options(relations, job.part, out.with, options.eps_c), world);
   apply_options(problem, options, plan_seed(options.seed, job.part, job.subset));
   // A start inside a present part (the straight approach into the fit is blocked, tasks.hpp) is
   // no plan: planners would only spend their initial belief's redraws and every expansion on it.
@@ -446,17 +443,22 @@ std::optional<double> best_us(const std::vector<const PlannedToolTask*>& tasks) 
   return best;
 }
 
-/// Why part k has no motion set, from its first failure along pick, assembly, transport.
+/// Why part k has no motion set, from its first failure along pick, assembly, transport. A
+/// transport's failure is told for the solved plan with the most parts present (the last of
+/// them in subset order): the subassembly an order reaches with the part's surroundings in place,
+/// where the empty one's failure (the base is in every order) says least.
 std::string no_set_reason(const std::string& grasp_why, const std::vector<PlannedToolTask>& picks,
                           const std::vector<const PlannedSubassembly*>& plans) {
   if (!grasp_why.empty()) return grasp_why;
   if (std::none_of(picks.begin(), picks.end(), [](const PlannedToolTask& t) { return t.solved; }))
     return "picking failed with every grasp (first: " + picks.front().why + ")";
-  const auto solved = std::find_if(plans.begin(), plans.end(), [](const PlannedSubassembly* p) { return p->solved; });
-  if (solved == plans.end()) return "no assembly task into a subassembly of its context was solved";
+  const PlannedSubassembly* fullest = nullptr;
   for (const PlannedSubassembly* p : plans)
-    for (const PlannedToolTask& t : p->transports)
-      if (p->solved && !t.solved) return "no solved assembly task has a solved transport and pick (first: " + t.why + ")";
+    if (p->solved && (fullest == nullptr || p->with.size() >= fullest->with.size())) fullest = p;
+  if (fullest == nullptr) return "no assembly task into a subassembly of its context was solved";
+  for (const PlannedToolTask& t : fullest->transports)
+    if (!t.solved)
+      return "no solved assembly task has a solved transport and pick (with the most parts present: " + t.why + ")";
   return "no grasp class with a solved pick has a solved transport";
 }
 
@@ -551,6 +553,14 @@ Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int p
     if (std::all_of(present.begin(), present.end(), [&](int i) { return removal.free(i, d); }))
       return removal.directions[d];
   return removal.directions.front();
+}
+
+AssemblyTaskOptions subassembly_task_options(const relations::RelationSet& relations, int part, const std::vector<int>& with,
+                                             double eps_c) {
+  AssemblyTaskOptions task;
+  task.insertion = -removal_direction(relations, part, with);
+  task.eps_c = eps_c;
+  return task;
 }
 
 std::vector<int> motion_context(const geometry::Assembly& assembly, const relations::RelationSet& relations, int part,

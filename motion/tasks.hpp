@@ -5,6 +5,7 @@
 /// here the part alone is the moving body, in the product frame A: the tool is not attached to
 /// it yet, and the placement, a rigid turn of everything present, does not change it).
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
 #include "geometry/assembly.hpp"
@@ -33,7 +34,9 @@ struct TaskWorld {
 /**
  * The assembly task (SPEC 5.8) of part `part` into the parts with present[i] set, all at their
  * assembled poses in A (= W here): the moving body is the part, the goal its assembled pose
- * (identity), the goal contact state its contacts there, the start the pre-insertion pose (the
+ * (identity; for a screw, bolt or nut that interferes there, as cosmetic threads do, where its
+ * thread engages: the first contact of the straight insertion), the goal contact state its
+ * contacts there, the start the pre-insertion pose (the
  * assembled pose moved against `insertion`, by steps of 0.5 mm, until the part is out of its fit:
  * clear of the subassembly by the initial belief's 2-sigma reach plus eps_c; then by `clearance`
  * more; when the straight way out collides first, the start is where it does plus `clearance`,
@@ -92,5 +95,10 @@ PlanningProblem transport_task_to(const geometry::Assembly& assembly, const Cell
 /// Whether the problem's start pose collides (the straight approach into the part's fit is
 /// blocked by a present part, assembly_task): no plan can begin there.
 bool blocked_start(const PlanningProblem& problem);
+
+/// Which end of the problem collides, "start" or "goal" (checked in that order), or "" when
+/// neither does: no motion can begin or end there, so Algorithm 2 plans no such picking or
+/// transport task and asm-motion plan warns about it.
+std::string colliding_end(const PlanningProblem& problem);
 
 }  // namespace asmplan::motion
