@@ -40,8 +40,12 @@ struct InTray {
   std::vector<StaticBody> bodies;
   CollisionWorld world;
   GraspContext pick;
+  Gripper gripper;
+  Screwdriver screwdriver;
+  [[nodiscard]] const geometry::Part& part() const { return assembly.parts[0]; }
+  [[nodiscard]] bool feasible(const Grasp& g) const { return check_grasp(g, pick, gripper, screwdriver).feasible(); }
   InTray(geometry::Part part, double room, double pocket_depth)
-      : assembly{}, cell{}, bodies{}, world({}, 0.1), pick{} {
+      : assembly{}, cell{}, bodies{}, world({}, 0.1), pick{}, gripper{}, screwdriver{} {
     const Vector3d size = part.bbox.sizes();
     assembly.parts.push_back(std::move(part));
     Tray tray;
@@ -61,22 +65,19 @@ struct InTray {
 TEST(FingertipGrasps, AThinPlateInItsTrayIsTakenWithThePadsEndingAboveTheFloor) {
   // 100 x 60 x 3 mm, lying flat in a 5 mm deep pocket with 25 mm beside it.
   const InTray scene(box_part("plate", {-50, -30, 0}, {50, 30, 3}), 25.0, 5.0);
-  const geometry::Part& plate = scene.assembly.parts[0];
-  const Gripper gripper;
-  const Screwdriver screwdriver;
   const GraspOptions options;
-  const double half_pad = 0.5 * gripper.spec().pad_length;
+  const double half_pad = 0.5 * scene.gripper.spec().pad_length;
 
   // Before: the pads centred on the contact or 12 mm towards the tips end 20 or 8 mm past a
   // contact axis at most 3 mm above the floor, so every grasp reaches into the tray.
-  const std::vector<Grasp> before = gripper_candidates(plate, gripper, without_fingertips());
+  const std::vector<Grasp> before = gripper_candidates(scene.part(), scene.gripper, without_fingertips());
   ASSERT_FALSE(before.empty());
-  for (const Grasp& g : before) EXPECT_FALSE(check_grasp(g, scene.pick, gripper, screwdriver).feasible());
+  for (const Grasp& g : before) EXPECT_FALSE(scene.feasible(g));
 
-  const std::vector<Grasp> after = gripper_candidates(plate, gripper, options);
+  const std::vector<Grasp> after = gripper_candidates(scene.part(), scene.gripper, options);
   int feasible = 0;
   for (const Grasp& g : after) {
-    if (!check_grasp(g, scene.pick, gripper, screwdriver).feasible()) continue;
+    if (!scene.feasible(g)) continue;
     ++feasible;
     EXPECT_FALSE(listed_depth(g, options)) << depth_of(g);
     const Isometry3d T_WG = scene.pick.T_WA() * g.T_AG;
@@ -105,17 +106,14 @@ TEST(FingertipGrasps, ThePlatesTrayGraspHoldsAtItsAssembledPoseOnABase) {
   // SPEC 5.8: the grasp must be feasible in the tray and at the assembly. The plate lies on a
   // 20 mm base as wide as itself: the fingertips end 1 mm above the base's top, beside the plate.
   const InTray scene(box_part("plate", {-50, -30, 0}, {50, 30, 3}), 25.0, 5.0);
-  const geometry::Part& plate = scene.assembly.parts[0];
   const CollisionWorld assembled_world({{make_shape("base", geometry::box({-50, -30, -20}, {50, 30, 0})), Isometry3d::Identity()},
-                                        {make_shape("plate", plate.mesh), Isometry3d::Identity()}},
+                                        {make_shape("plate", scene.part().mesh), Isometry3d::Identity()}},
                                        0.1);
   const GraspContext assembled{"assembled", &assembled_world, 1};
-  const Gripper gripper;
-  const Screwdriver screwdriver;
   int both = 0;
-  for (const Grasp& g : gripper_candidates(plate, gripper)) {
-    if (!check_grasp(g, scene.pick, gripper, screwdriver).feasible()) continue;
-    const Feasibility there = check_grasp(g, assembled, gripper, screwdriver);
+  for (const Grasp& g : gripper_candidates(scene.part(), scene.gripper)) {
+    if (!scene.feasible(g)) continue;
+    const Feasibility there = check_grasp(g, assembled, scene.gripper, scene.screwdriver);
     EXPECT_TRUE(there.feasible()) << there.reason();
     both += there.feasible() ? 1 : 0;
   }
@@ -127,12 +125,9 @@ TEST(FingertipGrasps, AThickBlockKeepsItsGrasps) {
   // in its tray is the same; fingertip grasps are added only where both listed depths reach past
   // the block's far end less tip_clearance: contact axes within 20 - 12 + 1 = 9 mm of it.
   const InTray scene(box_part("block", {-30, -20, 0}, {30, 20, 30}), 25.0, 9.0);
-  const geometry::Part& block = scene.assembly.parts[0];
-  const Gripper gripper;
-  const Screwdriver screwdriver;
   const GraspOptions options;
-  const std::vector<Grasp> before = gripper_candidates(block, gripper, without_fingertips());
-  const std::vector<Grasp> after = gripper_candidates(block, gripper, options);
+  const std::vector<Grasp> before = gripper_candidates(scene.part(), scene.gripper, without_fingertips());
+  const std::vector<Grasp> after = gripper_candidates(scene.part(), scene.gripper, options);
   std::vector<Grasp> kept;
   for (const Grasp& g : after) {
     if (listed_depth(g, options)) {
@@ -146,7 +141,7 @@ TEST(FingertipGrasps, AThickBlockKeepsItsGrasps) {
       for (const double y : {-20.0, 20.0})
         for (const double zz : {0.0, 30.0}) reach = std::max(reach, (Vector3d(x, y, zz) - middle).dot(z));
     EXPECT_LT(reach, 9.0 + 1e-9);
-    EXPECT_NEAR(depth_of(g), 0.5 * gripper.spec().pad_length + options.tip_clearance - reach, 1e-9);
+    EXPECT_NEAR(depth_of(g), 0.5 * scene.gripper.spec().pad_length + options.tip_clearance - reach, 1e-9);
   }
   EXPECT_GT(after.size(), before.size());
   ASSERT_EQ(kept.size(), before.size());
@@ -156,7 +151,7 @@ TEST(FingertipGrasps, AThickBlockKeepsItsGrasps) {
   }
   const auto first_feasible = [&](const std::vector<Grasp>& grasps) {
     for (const Grasp& g : grasps)
-      if (check_grasp(g, scene.pick, gripper, screwdriver).feasible()) return g.T_AG;
+      if (scene.feasible(g)) return g.T_AG;
     return Isometry3d(Eigen::Matrix4d::Zero());
   };
   const Isometry3d best_before = first_feasible(before);
