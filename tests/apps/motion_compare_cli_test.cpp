@@ -114,8 +114,7 @@ TEST_F(MotionCompareCli, RowsAreWhatDataAndSequenceGiveAndTheRrtFamilyScoresOne)
     const json plan = sequence(name + ".json");
     EXPECT_EQ(row["available_rate"], plan["available_rate"]) << name;
     EXPECT_EQ(row["available_trials"], plan["available_trials"]) << name;
-    // f_u of the available trials' bests: 1 with every US 1 (none when no trial is available:
-    // main's pick and transport tasks leave the rod no grasp in its tray, so today none is).
+    // f_u of the available trials' bests: 1 with every US 1 (none when no trial is available).
     if (row["available_trials"].get<int>() > 0) {
       EXPECT_EQ(row["f_u"]["mean"], 1.0) << name;
       EXPECT_EQ(row["f_u"]["mean"], plan["statistics"]["uncertainty"]["mean"]) << name;
