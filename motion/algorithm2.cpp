@@ -168,7 +168,7 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
           tray.add(g, in_tray);
           continue;
         }
-        classes.push_back({std::move(mask), pg.candidates[g], grasp_detail(static_cast<int>(c) - 1, pg.tool, pg.candidates[g].T_AG)});
+        classes.push_back({std::move(mask), pg.candidates[g], grasp_detail(static_cast<int>(c) - 1, pg.tool, pg.candidates[g].T_AG), {}});
       }
     out[pg.part] = minimal_classes(classes);
     Eigen::Isometry3d T_TA;
@@ -178,6 +178,10 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
       const Eigen::Vector3d removal_A = removal_direction(relations, static_cast<int>(pg.part), {});
       for (GraspClass& c : out[pg.part]) c = picked_from_above(classes, c.blockers, R_WA, removal_A);
     }
+    for (GraspClass& c : out[pg.part])
+      for (const GraspClass& member : classes)
+        if (member.blockers == c.blockers && member.grasp.T_AG.matrix() == c.grasp.T_AG.matrix())
+          c.placements.push_back(member.detail.placement);
     if (out[pg.part].empty()) why[pg.part] = tray.grasps.empty() ? "no grasp usable at any placement" : tray.reason();
   }
   return out;
@@ -269,14 +273,24 @@ std::vector<PlannedToolTask> plan_transports(const geometry::Assembly& assembly,
       out.push_back(std::move(skipped));
       continue;
     }
-    TaskWorld world;
-    PlanningProblem transport = transport_task_to(assembly, cell, plan.part, grasps[g].grasp, present, grasps[g].detail.placement,
-                                                  problem.start, tool_task_options(options), world);
-    apply_options(transport, options, tool_task_seed(problem.seed, SeedTask::transport, grasp));
-    const PolicyHeader header{options.input, assembly.parts[static_cast<std::size_t>(plan.part)].name, "transport",
-                              grasps[g].detail.placement, transport.gamma, transport.particles, transport.seed};
-    out.push_back(plan_tool_task(transport, grasp, options, header,
-                                 tool_policy_file(stem, "transport", grasp)));
+    std::optional<PlannedToolTask> first_failure;
+    for (const int placement : grasps[g].placements) {
+      TaskWorld world;
+      PlanningProblem transport = transport_task_to(assembly, cell, plan.part, grasps[g].grasp, present, placement,
+                                                    problem.start, tool_task_options(options), world);
+      apply_options(transport, options, tool_task_seed(problem.seed, SeedTask::transport, grasp));
+      const PolicyHeader header{options.input, assembly.parts[static_cast<std::size_t>(plan.part)].name, "transport",
+                                placement, transport.gamma, transport.particles, transport.seed};
+      PlannedToolTask task = plan_tool_task(transport, grasp, options, header, tool_policy_file(stem, "transport", grasp));
+      task.placement = placement;
+      if (task.solved) {
+        first_failure.reset();
+        out.push_back(std::move(task));
+        break;
+      }
+      if (!first_failure) first_failure = std::move(task);
+    }
+    if (first_failure) out.push_back(std::move(*first_failure));
   }
   return out;
 }
@@ -335,6 +349,7 @@ void encode_tool_tasks(parallel::ByteWriter& out, const std::vector<PlannedToolT
   out.u64(tasks.size());
   for (const PlannedToolTask& t : tasks) {
     out.i64(t.grasp);
+    out.i64(t.placement);
     out.u64(t.solved ? 1 : 0);
     out.text(t.planner);
     out.f64(t.us);
@@ -348,6 +363,7 @@ std::vector<PlannedToolTask> decode_tool_tasks(parallel::ByteReader& in) {
   std::vector<PlannedToolTask> tasks(in.u64());
   for (PlannedToolTask& t : tasks) {
     t.grasp = static_cast<int>(in.i64());
+    t.placement = static_cast<int>(in.i64());
     t.solved = in.u64() != 0;
     t.planner = in.text();
     t.us = in.f64();
@@ -495,6 +511,7 @@ relations::MotionData motion_data(std::size_t n, const std::vector<std::vector<i
         if (!t.solved || !picks[k][g].solved) continue;
         usable.push_back(&t);
         SetCandidate c{lacking, grasps[k][g].detail};
+        c.detail.placement = t.placement;
         for (std::size_t w = 0; w < c.blockers.size(); ++w) c.blockers[w] |= grasps[k][g].blockers[w];
         c.detail.policy = p->policy_file;
         c.detail.pick_policy = picks[k][g].policy_file;

@@ -63,6 +63,7 @@ struct Algorithm2Options {
 /// placement where they occur (Algorithm2Result::grasps).
 struct PlannedToolTask {
   int grasp = 0;          ///< the grasp class, index into Algorithm2Result::grasps[part]
+  int placement = 0;      ///< transport: the fixture placement it was planned for (GraspClass::placements)
   bool solved = false;
   std::string planner;    ///< the planner whose policy this is; "" when nothing was planned
   double us = 1.0;        ///< SPEC 5.7 score when solved
@@ -93,7 +94,11 @@ struct PlannedSubassembly {
 struct GraspClass {
   relations::PartMask blockers;  ///< the parts whose presence makes the grasp collide
   Grasp grasp;
-  relations::MotionData::SetDetail detail;  ///< placement, tool, grasp; no policies
+  relations::MotionData::SetDetail detail;  ///< placement (placements' first), tool, grasp; no policies
+  /// The placements where `grasp` is feasible with these blockers, ascending: a transport that
+  /// fails at one (the tool at the pre-insertion pose meets the fixture or the table there) is
+  /// planned at the next.
+  std::vector<int> placements;
 };
 
 /// `<part>_<subassembly as hex mask>.json`: the policy file of one planned (part, subassembly).

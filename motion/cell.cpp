@@ -8,6 +8,7 @@
 #include "geometry/primitives.hpp"
 #include "motion/grasps.hpp"
 #include "motion/placements.hpp"
+#include "motion/scenes.hpp"
 
 namespace asmplan::motion {
 
@@ -91,19 +92,38 @@ bool same_shape(const geometry::Part& a, const geometry::Part& b) {
   return true;
 }
 
+/// The screwdriver pose a fastener is driven from in the complete product: the first of its poses
+/// (a nut's two faces, SPEC 5.2) whose tool meets no other part at the assembled pose, else the
+/// first. A nut under a plate is driven from its lower face.
+const Grasp& drive_pose(const geometry::Assembly& assembly, std::size_t part, const std::vector<Grasp>& poses) {
+  const bool one_face = std::all_of(poses.begin(), poses.end(), [&](const Grasp& g) {
+    return g.T_AG.linear().col(2).isApprox(poses.front().T_AG.linear().col(2));
+  });
+  if (one_face) return poses.front();
+  std::vector<StaticBody> others;
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
+    if (i != part) others.push_back({make_shape(assembly.parts[i].name, assembly.parts[i].mesh), Isometry3d::Identity()});
+  const CollisionWorld product(std::move(others), default_eps_c(assembly.parts[part]));
+  const Screwdriver tool;
+  for (const Grasp& g : poses)
+    if (!product.colliding(tool.body(g.socket_radius), g.T_AG)) return g;
+  return poses.front();
+}
+
 /**
  * The orientation a part lies in its tray, as a rotation of its assembled frame A (SPEC 5.1 leaves
- * the resting pose to the cell). Fasteners stand head up, their screwdriver approach (SPEC 5.2)
- * pointing down, as a fastener tray holds them whatever way the CAD model points: a bolt lying
- * on its side in a pocket cannot be taken along its axis (the screwdriver would meet the tray wall
- * and the table), and a product exported with y or x up has every bolt lying. Other parts lie as
- * assembled, so a gripper's grasps there are the ones the assembled product shows.
+ * the resting pose to the cell). Fasteners stand with the face they are driven from up, their
+ * screwdriver approach (SPEC 5.2) pointing down, as a fastener tray holds them whatever way the
+ * CAD model points: a bolt lying on its side in a pocket cannot be taken along its axis (the
+ * screwdriver would meet the tray wall and the table), and a product exported with y or x up has
+ * every bolt lying. Other parts lie as assembled, so a gripper's grasps there are the ones the
+ * assembled product shows.
  */
-Eigen::Matrix3d tray_rotation(const geometry::Part& part) {
-  if (tool_for(part.label) != Tool::screwdriver) return Eigen::Matrix3d::Identity();
-  const std::vector<Grasp> poses = screwdriver_poses(part);
+Eigen::Matrix3d tray_rotation(const geometry::Assembly& assembly, std::size_t part) {
+  if (tool_for(assembly.parts[part].label) != Tool::screwdriver) return Eigen::Matrix3d::Identity();
+  const std::vector<Grasp> poses = screwdriver_poses(assembly.parts[part]);
   if (poses.empty()) return Eigen::Matrix3d::Identity();
-  const Vector3d approach = poses.front().T_AG.linear().col(2);  // TCP z: from the head into the part
+  const Vector3d approach = drive_pose(assembly, part, poses).T_AG.linear().col(2);  // TCP z: into the part
   constexpr double kStanding = 1e-6;  // rad: an axis fitted to a tessellated shank is off vertical by rounding only
   if (approach.dot(-Vector3d::UnitZ()) >= std::cos(kStanding)) return Eigen::Matrix3d::Identity();
   return Eigen::Quaterniond::FromTwoVectors(approach, -Vector3d::UnitZ()).toRotationMatrix();
@@ -121,7 +141,7 @@ Eigen::AlignedBox3d rotated_box(const geometry::Part& part, const Eigen::Matrix3
 /// `pad_length` the gripper's (kLowPartPocketClearance).
 Tray grid_tray(const geometry::Assembly& assembly, const std::vector<std::size_t>& members, double pad_length) {
   const geometry::Part& first = assembly.parts[members.front()];
-  const Eigen::Matrix3d R = tray_rotation(first);
+  const Eigen::Matrix3d R = tray_rotation(assembly, members.front());
   const Vector3d size = rotated_box(first, R).sizes();
   const auto columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(members.size()))));
   const auto rows = static_cast<int>((members.size() + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));

@@ -293,20 +293,29 @@ std::vector<Grasp> screwdriver_poses(const geometry::Part& part, const GraspOpti
     if (s <= lo + kHeadZone * (hi - lo)) reach_lo = std::max(reach_lo, r);
     if (s >= hi - kHeadZone * (hi - lo)) reach_hi = std::max(reach_hi, r);
   }
-  const bool head_at_hi = nut ? axis.z() >= 0.0 : reach_hi >= reach_lo;
-  const Vector3d head = head_at_hi ? axis : Vector3d(-axis);  // from the tip towards the head
-  const Vector3d tcp = on_axis + (head_at_hi ? hi : lo) * axis;
-  const Vector3d z = -head;
-  const Vector3d u = z.unitOrthogonal(), v = z.cross(u);
-  for (int k = 0; k < options.screwdriver_rotations; ++k) {
-    const double theta = 2.0 * std::numbers::pi * k / options.screwdriver_rotations;
-    const Vector3d x = std::cos(theta) * u + std::sin(theta) * v;
-    Grasp g;
-    g.tool = Tool::screwdriver;
-    g.T_AG = frame(x, z.cross(x), z, tcp);
-    g.contact_positive = g.contact_negative = tcp;
-    g.com_distance = distance_to_line(part.mass.center_of_mass, on_axis, axis);
-    out.push_back(g);
+  // A bolt or screw is driven from its head. A nut has two faces to drive from, and which one is
+  // free depends on the product (the one not clamping the part): both, the +z face of A first.
+  std::vector<bool> faces_at_hi{nut ? axis.z() >= 0.0 : reach_hi >= reach_lo};
+  if (nut) faces_at_hi.push_back(!faces_at_hi.front());
+  // The socket clears the bolt's major diameter: a cosmetic thread overlaps the nut's bore by up
+  // to 20 % of its radius (SPEC 3), so the bolt's radius is at most 1.25 bore radii.
+  const double socket_radius = nut && best != nullptr ? 1.3 * best->radius : 0.0;
+  for (const bool head_at_hi : faces_at_hi) {
+    const Vector3d head = head_at_hi ? axis : Vector3d(-axis);  // from the tip towards the head
+    const Vector3d tcp = on_axis + (head_at_hi ? hi : lo) * axis;
+    const Vector3d z = -head;
+    const Vector3d u = z.unitOrthogonal(), v = z.cross(u);
+    for (int k = 0; k < options.screwdriver_rotations; ++k) {
+      const double theta = 2.0 * std::numbers::pi * k / options.screwdriver_rotations;
+      const Vector3d x = std::cos(theta) * u + std::sin(theta) * v;
+      Grasp g;
+      g.tool = Tool::screwdriver;
+      g.T_AG = frame(x, z.cross(x), z, tcp);
+      g.contact_positive = g.contact_negative = tcp;
+      g.com_distance = distance_to_line(part.mass.center_of_mass, on_axis, axis);
+      g.socket_radius = socket_radius;
+      out.push_back(g);
+    }
   }
   return out;
 }
@@ -362,7 +371,7 @@ Feasibility check_grasp(const Grasp& grasp, const GraspContext& context, const G
     check(gripper.body(std::min(gripper.spec().stroke, grasp.width + 2.0 * options.open_clearance)));
     if (result.obstacles.empty() && !result.hits_part) check(gripper.body(grasp.width));
   } else {
-    check(screwdriver.body());
+    check(screwdriver.body(grasp.socket_radius));
   }
   std::sort(result.obstacles.begin(), result.obstacles.end());
   if (result.obstacles.empty() && !result.hits_part && reach) {

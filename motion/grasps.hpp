@@ -68,6 +68,8 @@ struct Grasp {
   Eigen::Vector3d contact_positive = Eigen::Vector3d::Zero(), contact_negative = Eigen::Vector3d::Zero();
   double com_distance = 0.0;  ///< centre of mass to the contact axis (quality: smaller is better), mm
   double pad_area = 0.0;      ///< the smaller pad's contact area (quality: larger is better), mm^2
+  /// Screwdriver on a nut: the bore of the socket it drives the nut with (motion/tools.hpp), mm; 0: a solid bit.
+  double socket_radius = 0.0;
 };
 
 /**
@@ -90,9 +92,10 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
  * Screwdriver poses of a screw, bolt or nut (SPEC 5.2: along its axis, from the head side): the
  * axis of its longest convex cylinder (screws, bolts: the shank) or of its longest hole (nuts),
  * from relations::analyse_surface, else its longest principal axis; the head is the end whose
- * outermost 10 % of the length reaches farther from the axis (a nut: the end facing +z in A).
- * TCP on the axis at the head's end face, z along the axis into the part, screwdriver_rotations
- * turns about it. Empty when the part spans no length along any axis.
+ * outermost 10 % of the length reaches farther from the axis. TCP on the axis at the head's end
+ * face, z along the axis into the part, screwdriver_rotations turns about it. A nut has no head:
+ * its poses are those of both end faces (the one facing +z in A first), each with a socket of 1.3
+ * times its hole's radius (socket_radius). Empty when the part spans no length along any axis.
  */
 std::vector<Grasp> screwdriver_poses(const geometry::Part& part, const GraspOptions& options = {});
 

@@ -75,14 +75,14 @@ const Tray& tray_pose(const Cell& cell, const geometry::Part& part, Eigen::Isome
 
 /// The open tool of a grasp (SPEC 5.2: the gripper's pads opened as for the grasp check).
 MovingBody open_tool(const Cell& cell, const Grasp& grasp, double open_clearance) {
-  if (grasp.tool == Tool::screwdriver) return Screwdriver(cell.screwdriver).body();
+  if (grasp.tool == Tool::screwdriver) return Screwdriver(cell.screwdriver).body(grasp.socket_radius);
   const Gripper gripper(cell.gripper);
   return gripper.body(std::min(gripper.spec().stroke, grasp.width + 2.0 * open_clearance));
 }
 
 /// The tool closed on the part it holds, the part attached at T_GP = T_AG^-1 (SPEC 5.4).
 MovingBody holding_tool(const Cell& cell, const Grasp& grasp, const ShapePtr& part) {
-  if (grasp.tool == Tool::screwdriver) return Screwdriver(cell.screwdriver).body(part, grasp.T_AG.inverse());
+  if (grasp.tool == Tool::screwdriver) return Screwdriver(cell.screwdriver).body(grasp.socket_radius, part, grasp.T_AG.inverse());
   return Gripper(cell.gripper).body(grasp.width, part, grasp.T_AG.inverse());
 }
 

@@ -81,9 +81,13 @@ Screwdriver::Screwdriver(const ScrewdriverSpec& spec) : spec_(spec) {
 
 Isometry3d Screwdriver::T_flange_tcp() const { return along_z(spec_.bit_length + spec_.body_length); }
 
-MovingBody Screwdriver::body(const ShapePtr& part, const Isometry3d& T_DP) const {
+MovingBody Screwdriver::body(double socket_radius, const ShapePtr& part, const Isometry3d& T_DP) const {
   MovingBody out;
-  out.links = {{bit_, Isometry3d::Identity()}, {body_, Isometry3d::Identity()}};
+  const ShapePtr bit = socket_radius > 0.0 ? make_shape("socket", geometry::tube(socket_radius,
+                                                                                std::max(spec_.bit_radius, socket_radius + kSocketWall),
+                                                                                -spec_.bit_length, 0.0, kToolSegments))
+                                           : bit_;
+  out.links = {{bit, Isometry3d::Identity()}, {body_, Isometry3d::Identity()}};
   if (part) out.links.push_back({part, T_DP});
   return out;
 }

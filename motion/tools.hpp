@@ -28,7 +28,9 @@ struct GripperSpec {
   Eigen::Vector3d palm = Eigen::Vector3d(80.0, 170.0, 90.0);
 };
 
-/// Screwdriver dimensions: a bit (cylinder) ahead of a body (cylinder), on one axis.
+/// Screwdriver dimensions: a bit (cylinder) ahead of a body (cylinder), on one axis. On a nut the
+/// bit is a deep socket (Screwdriver::body): a tube as long as the bit, so the bolt's end that
+/// stands out of the nut runs up inside it.
 struct ScrewdriverSpec {
   double bit_radius = 4.0;
   double bit_length = 80.0;
@@ -70,9 +72,12 @@ class Screwdriver {
 
   [[nodiscard]] const ScrewdriverSpec& spec() const { return spec_; }
   [[nodiscard]] Eigen::Isometry3d T_flange_tcp() const;
-  /// The screwdriver as a moving body in its TCP frame, optionally holding a fastener (T_DP).
-  [[nodiscard]] MovingBody body(const ShapePtr& part = nullptr,
+  /// The screwdriver as a moving body in its TCP frame, optionally holding a fastener (T_DP);
+  /// `socket_radius` > 0: the bit is a socket of that bore (Grasp::socket_radius), its wall
+  /// kSocketWall thick and at least the bit's radius outside.
+  [[nodiscard]] MovingBody body(double socket_radius = 0.0, const ShapePtr& part = nullptr,
                                 const Eigen::Isometry3d& T_DP = Eigen::Isometry3d::Identity()) const;
+  static constexpr double kSocketWall = 1.5;  ///< mm: a thin-walled impact socket's
 
  private:
   ScrewdriverSpec spec_;

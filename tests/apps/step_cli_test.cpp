@@ -85,6 +85,15 @@ TEST_F(StepCli, PlateBoltsNutsAreAssembledOntoTheirBolts) {
     for (const auto& entry : relations["motion"]["uncertainty"][static_cast<std::size_t>(bolt)]["assembly"]) with.insert(entry["with"]);
     EXPECT_EQ(with.size(), 4U) << bolt;
   }
+  // The nuts hang under the plate, so each is driven from its lower face (a socket over the bolt's
+  // end): never at placement 0, where the plate lies on the fixture as modelled and that face
+  // points down at the fixture. Every order then finds a motion set for every part.
+  for (const int nut : {2, 4})
+    for (const auto& set : relations["motion"]["set_details"][static_cast<std::size_t>(nut)]) {
+      EXPECT_EQ(set["tool"], "screwdriver") << nut;
+      EXPECT_NE(set["placement"], 0) << nut;
+    }
+  EXPECT_EQ(nlohmann::json::parse(slurp(work("out/plan.json")))["available_rate"], 1.0);
 }
 
 TEST_F(StepCli, FixtureProductIsAnalysedInItsInchUnit) {

@@ -11,7 +11,10 @@
 #include <numbers>
 
 #include "datasets/csg.hpp"
+#include "geometry/load.hpp"
+#include "geometry/mass_properties.hpp"
 #include "motion/algorithm2.hpp"
+#include "relations/analyze.hpp"
 #include "relations/relations_io.hpp"
 #include "relations/part_graph.hpp"
 #include "sequencing/availability.hpp"
@@ -210,6 +213,31 @@ double assembly_start_z(const Algorithm2Result& r) {
     if (p.part == 1 && p.with == std::vector<int>{0})
       return nlohmann::json::parse(p.policy)["mean_path"].front()["translation"][2].get<double>();
   throw std::logic_error("no plan of P into {B}");
+}
+
+TEST(Algorithm2, ABoltOfAYUpExportIsTransportedAtAPlacementWhereTheScrewdriverClearsTheTable) {
+  // The chainsaw's base, cover and first bolt (P4, 12 mm from P1's side) as a CAD system
+  // exporting with y up gives them: every mesh turned 90 degrees about x. At placement 0 (the
+  // orientation as exported) the product lies on its side and the bolt's axis is horizontal, 12 mm
+  // above P1's underside on the fixture: the screwdriver (body radius 22 mm) at the pre-insertion
+  // pose reaches into the fixture and the table. The bolt's grasp is also feasible at a resting
+  // placement standing the product up, where the transport succeeds.
+  geometry::Assembly a;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (geometry::Part p : geometry::load_assembly(std::filesystem::path(ASMPLAN_BINARY_DIR) / "datasets" / "chainsaw" / "assembly.json").parts) {
+    if (p.name != "P1" && p.name != "P3" && p.name != "P4") continue;
+    for (Eigen::Vector3d& v : p.mesh.vertices) v = R * v;
+    p.mass = geometry::mass_properties(p.mesh);
+    p.bbox = geometry::bounding_box(p.mesh);
+    a.parts.push_back(std::move(p));
+  }
+  const relations::RelationSet relations = relations::analyze(a, {});
+  const Algorithm2Result r = run_algorithm2(a, relations, default_cell(a), testing::quick_options(4));
+  constexpr int bolt = 2;
+  ASSERT_EQ(a.parts[bolt].name, "P4");
+  ASSERT_FALSE(r.motion.set_details[bolt].empty()) << r.motion.reasons[bolt];
+  for (const relations::MotionData::SetDetail& d : r.motion.set_details[bolt]) EXPECT_NE(d.placement, 0);
+  EXPECT_TRUE(testing::placeable(r.motion, bolt, {0, 1}));
 }
 
 TEST(Algorithm2, TheTasksUseTheGivenContactToleranceAsEpsC) {

@@ -4,6 +4,7 @@
 
 #include "datasets/csg.hpp"
 #include "datasets/shapes.hpp"
+#include "geometry/primitives.hpp"
 #include "motion/cell.hpp"
 #include "motion/scenes.hpp"
 #include "world_fixtures.hpp"
@@ -144,6 +145,39 @@ TEST(Grasps, ABoltInAPlateGetsAScrewdriverPoseOnItsAxisFromTheHeadSide) {
     const GraspContext assembled{"assembled", &world, 1};
     for (const Grasp& g : poses) EXPECT_TRUE(check_grasp(g, assembled, gripper, screwdriver).feasible());
   }
+}
+
+TEST(Grasps, ANutUnderAPlateIsDrivenFromItsLowerFaceBySocketOverTheBoltsEnd) {
+  // Plate z 0..8 with a 3 mm hole, a bolt r 3 from its head on top (z 8..12) down to z -10, and a
+  // nut r 5 with a 2.5 mm bore (a cosmetic thread: 0.5 mm of overlap, SPEC 3) at z -7..0 under the
+  // plate. The bolt's end stands 3 mm out of the nut's lower face.
+  const geometry::Mesh plate = datasets::difference(geometry::box({-40, -40, 0}, {40, 40, 8}),
+                                                    {datasets::stacked_cylinder(3.0, {-1, 0, 8, 9}, 32)});
+  const geometry::Mesh bolt = datasets::revolved({{3, -10}, {3, 8}, {5.5, 8}, {5.5, 12}}, 32);
+  const geometry::Part nut = make_part("nut", geometry::tube(2.5, 5.0, -7.0, 0.0, 32), geometry::TaskLabel::nut);
+  const std::vector<Grasp> poses = grasp_candidates(nut, Gripper{});
+  ASSERT_EQ(poses.size(), 16u);  // 8 turns on each face
+  const Screwdriver screwdriver;
+  const CollisionWorld world({{make_shape("plate", plate), Isometry3d::Identity()},
+                              {make_shape("bolt", bolt), Isometry3d::Identity()},
+                              {make_shape("nut", nut.mesh), Isometry3d::Identity()}},
+                             0.1);
+  const GraspContext assembled{"assembled", &world, 2};
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Grasp& g = poses[i];
+    EXPECT_EQ(g.tool, Tool::screwdriver);
+    EXPECT_NEAR(g.socket_radius, 1.3 * 2.5, 1e-3);  // clears the bolt's r 3
+    const bool upper = i < 8;  // the face towards +z first
+    EXPECT_NEAR(g.T_AG.translation().z(), upper ? 0.0 : -7.0, 1e-6);
+    EXPECT_NEAR(g.T_AG.linear().col(2).z(), upper ? -1.0 : 1.0, 1e-6);
+    // The upper face clamps the plate; the socket on the lower one takes the bolt's end inside.
+    const Feasibility f = check_grasp(g, assembled, Gripper{}, screwdriver);
+    EXPECT_EQ(f.feasible(), !upper) << i;
+  }
+  // A solid bit on the lower face meets the bolt's end.
+  Grasp solid = poses[8];
+  solid.socket_radius = 0.0;
+  EXPECT_FALSE(check_grasp(solid, assembled, Gripper{}, screwdriver).feasible());
 }
 
 TEST(Grasps, FeasibilityNamesWhatTheToolHits) {
