@@ -311,18 +311,18 @@ std::vector<PlannedToolTask> plan_picks(const geometry::Assembly& assembly, cons
   return out;
 }
 
-PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations::RelationSet& relations, const Cell& cell,
-                            const std::vector<int>& context, const std::vector<GraspClass>& grasps, const Job& job,
-                            const Algorithm2Options& options) {
+/// The plan of `job` with the part inserted along `insertion` (A): the assembly task, then its
+/// transports (SPEC 5.8).
+PlannedSubassembly plan_along(const geometry::Assembly& assembly, const Cell& cell, const std::vector<GraspClass>& grasps,
+                              const Job& job, const std::vector<int>& with, const AssemblyTaskOptions& task,
+                              const Algorithm2Options& options) {
   PlannedSubassembly out;
   out.part = job.part;
-  for (std::size_t j = 0; j < context.size(); ++j)
-    if ((job.subset >> j) & 1U) out.with.push_back(context[j]);
+  out.with = with;
   std::vector<bool> present(assembly.parts.size(), false);
   for (int i : out.with) present[static_cast<std::size_t>(i)] = true;
   TaskWorld world;
-  PlanningProblem problem =
-      assembly_task(assembly, job.part, present, subassembly_task_options(relations, job.part, out.with, options.eps_c), world);
+  PlanningProblem problem = assembly_task(assembly, job.part, present, task, world);
   apply_options(problem, options, plan_seed(options.seed, job.part, job.subset));
   // A start inside a present part (the straight approach into the fit is blocked, tasks.hpp) is
   // no plan: planners would only spend their initial belief's redraws and every expansion on it.
@@ -343,6 +343,33 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
   }
   out.transports = plan_transports(assembly, cell, grasps, out, present, problem, options);
   return out;
+}
+
+/// Whether a plan's tool can bring the part: some transport solved, or every one skipped because
+/// a present part blocks its grasp (which no other way in mends).
+bool tool_reaches_or_blocked(const PlannedSubassembly& plan) {
+  const bool blocked = !plan.transports.empty() && std::all_of(plan.transports.begin(), plan.transports.end(), [](const PlannedToolTask& t) {
+    return t.why.rfind("transport: a present part blocks", 0) == 0;
+  });
+  return blocked || std::any_of(plan.transports.begin(), plan.transports.end(), [](const PlannedToolTask& t) { return t.solved; });
+}
+
+PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations::RelationSet& relations, const Cell& cell,
+                            const std::vector<int>& context, const std::vector<GraspClass>& grasps, const Job& job,
+                            const Algorithm2Options& options) {
+  std::vector<int> with;
+  for (std::size_t j = 0; j < context.size(); ++j)
+    if ((job.subset >> j) & 1U) with.push_back(context[j]);
+  AssemblyTaskOptions task = subassembly_task_options(relations, job.part, with, options.eps_c);
+  PlannedSubassembly first = plan_along(assembly, cell, grasps, job, with, task, options);
+  // A part free both ways along its insertion line (a shaft through a hub, a pin) comes from the
+  // side its tool reaches: held by the end that stands out above, it cannot come up from below.
+  // Which side that is shows only in the transports, so the other way is planned when they fail.
+  // Removed along the insertion direction is inserted the other way.
+  if (tool_reaches_or_blocked(first) || !free_along(relations, job.part, with, task.insertion)) return first;
+  task.insertion = -task.insertion;
+  PlannedSubassembly second = plan_along(assembly, cell, grasps, job, with, task, options);
+  return tool_reaches_or_blocked(second) ? second : first;
 }
 
 void encode_tool_tasks(parallel::ByteWriter& out, const std::vector<PlannedToolTask>& tasks) {
@@ -570,6 +597,16 @@ Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int p
     if (std::all_of(present.begin(), present.end(), [&](int i) { return removal.free(i, d); }))
       return removal.directions[d];
   return removal.directions.front();
+}
+
+bool free_along(const relations::RelationSet& relations, int part, const std::vector<int>& present, const Eigen::Vector3d& removal) {
+  if (relations.removal.empty()) return false;
+  const relations::Removal& r = relations.removal[static_cast<std::size_t>(part)];
+  for (std::size_t d = 0; d < r.directions.size(); ++d)
+    if (r.directions[d].dot(removal.normalized()) > 1.0 - 1e-9 &&
+        std::all_of(present.begin(), present.end(), [&](int i) { return r.free(i, d); }))
+      return true;
+  return false;
 }
 
 AssemblyTaskOptions subassembly_task_options(const relations::RelationSet& relations, int part, const std::vector<int>& with,

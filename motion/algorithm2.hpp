@@ -128,6 +128,9 @@ std::vector<int> motion_context(const geometry::Assembly& assembly, const relati
 /// removal candidates (relations.removal) free from every one of them; the first candidate when
 /// none is; +z when the relations hold no removal data.
 Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int part, const std::vector<int>& present);
+/// Whether part k can leave along `removal` (one of its candidates within 1e-9, free from every
+/// part of `present`); false without removal data.
+bool free_along(const relations::RelationSet& relations, int part, const std::vector<int>& present, const Eigen::Vector3d& removal);
 
 /// The options of part k's assembly task into the parts `with` (ascending), the one way Algorithm 2
 /// and asm-motion plan build it: inserted against removal_direction(relations, part, with), so

@@ -240,6 +240,20 @@ TEST(Algorithm2, ABoltOfAYUpExportIsTransportedAtAPlacementWhereTheScrewdriverCl
   EXPECT_TRUE(testing::placeable(r.motion, bolt, {0, 1}));
 }
 
+TEST(Algorithm2, AShaftFreeBothWaysThroughItsHubComesFromTheSideItsGripperHolds) {
+  // realcad/cross_holes: a shaft through a hub, free along +z and -z. The relations list -z first,
+  // but the gripper's only grasps at the assembled pose hold the shaft's upper end (the hub hides
+  // the rest), so pushed up from below the fingers would pass through the hub: every transport
+  // to that pre-insertion pose collides, and the plan from above is the one that works.
+  const geometry::Assembly a =
+      geometry::load_assembly(std::filesystem::path(ASMPLAN_BINARY_DIR) / "datasets" / "realcad" / "cross_holes" / "assembly.json");
+  const relations::RelationSet relations = relations::analyze(a, {});
+  ASSERT_LT(removal_direction(relations, 1, {0}).z(), -0.999);
+  ASSERT_TRUE(free_along(relations, 1, {0}, Eigen::Vector3d::UnitZ()));
+  const Algorithm2Result r = run_algorithm2(a, relations, default_cell(a), testing::quick_options(2));
+  EXPECT_TRUE(testing::placeable(r.motion, 1, {0})) << r.motion.reasons[1];
+}
+
 TEST(Algorithm2, TheTasksUseTheGivenContactToleranceAsEpsC) {
   // SPEC 5.4: eps_c defaults to the relations tolerance (asm-motion data passes it). rho = 15
   // sqrt(3) = 25.98 mm, so the slack is 1 + 0.4534 + eps_c. With eps_c = 0.6 mm (a relations
