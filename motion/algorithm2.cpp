@@ -614,6 +614,12 @@ AssemblyTaskOptions subassembly_task_options(const relations::RelationSet& relat
   AssemblyTaskOptions task;
   task.insertion = -removal_direction(relations, part, with);
   task.eps_c = eps_c;
+  for (const relations::Contact& c : relations.contacts) {
+    const int other = c.moving == part ? c.reference : c.reference == part ? c.moving : -1;
+    if (other < 0 || std::find(with.begin(), with.end(), other) == with.end()) continue;
+    for (const relations::Patch& p : c.patches)
+      if (p.thread) task.thread_length = std::max(task.thread_length, p.thread_max - p.thread_min);
+  }
   return task;
 }
 

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "motion/belief.hpp"
 #include "motion/placements.hpp"
 #include "motion/scenes.hpp"
 #include "motion/tools.hpp"
@@ -24,28 +25,42 @@ double start_slack(const NoiseModel& noise, double rho, double eps_c) {
 /// is blocked: the start collides, blocked_start); at most the widths of the part and of the
 /// subassembly's box along u together (past which nothing can touch).
 double engagement(const CollisionWorld& world, const MovingBody& body, const geometry::Part& part,
-                  const Eigen::AlignedBox3d& subassembly, const Eigen::Vector3d& u, double slack) {
+                  const Eigen::AlignedBox3d& subassembly, const Eigen::Vector3d& u, double slack, double thread_length) {
   const double width = (part.bbox.sizes() + subassembly.sizes()).cwiseProduct(u.cwiseAbs()).sum() + slack;
   constexpr double kStep = 0.5;
   const bool tight = world.colliding(body, Eigen::Isometry3d::Identity());  // interference fit: no exit test
   for (double d = 0.0; d < width; d += kStep) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = -u * d;
-    if (world.clearance(body, T, slack).distance >= slack || (!tight && world.colliding(body, T))) return d;
+    // Along a thread the part leaves turning, not straight: no exit test there either.
+    const bool exit_test = !tight && d > thread_length;
+    if (world.clearance(body, T, slack).distance >= slack || (exit_test && world.colliding(body, T))) return d;
   }
   return width;
 }
 
-/// The assembly task's goal: the assembled pose (identity), except for a fastener that interferes
-/// with the subassembly there: cosmetic threads (SPEC 3: a bolt at its major diameter in a nut's
-/// or a tapped hole's bore at the minor one) overlap by the thread's depth, which no straight
-/// motion ends in. The fastener is then placed where its thread engages, the first contact of the
-/// straight insertion from `start` (Sweep::t_stop), and the screwdriver turns it home from there
-/// along its axis, the way the relations free it (removal.hpp).
+/// Whether the straight translation from `start` to `end` passes through a collision (sampled
+/// every 1/64 of the way, both ends included).
+bool straight_way_collides(const CollisionWorld& world, const MovingBody& body, const Eigen::Isometry3d& start,
+                           const Eigen::Isometry3d& end) {
+  constexpr int kSamples = 64;
+  for (int i = 0; i <= kSamples; ++i)
+    if (world.colliding(body, interpolate(start, end, static_cast<double>(i) / kSamples))) return true;
+  return false;
+}
+
+/// The assembly task's goal: the assembled pose (identity), except for a threaded part that
+/// interferes with the subassembly there or on the straight way in: cosmetic threads (SPEC 3: a
+/// bolt at its major diameter in a nut's or a tapped hole's bore at the minor one) overlap by the
+/// thread's depth, which no straight motion ends in, and modelled helical threads meet flank on
+/// flank half a pitch before home. The part is then placed where its thread engages, the first
+/// contact of the straight insertion from `start` (Sweep::t_stop), and the tool turns it home
+/// from there along its axis, the way the relations free it (removal.hpp).
 Eigen::Isometry3d thread_engagement(const CollisionWorld& world, const MovingBody& body, const geometry::Part& part,
-                                    const Eigen::Isometry3d& start) {
+                                    const Eigen::Isometry3d& start, bool screws_in) {
   const Eigen::Isometry3d assembled = Eigen::Isometry3d::Identity();
-  if (!geometry::is_threaded(part.label) || !world.colliding(body, assembled)) return assembled;
+  const bool interferes = geometry::is_threaded(part.label) && world.colliding(body, assembled);
+  if (!interferes && !(screws_in && straight_way_collides(world, body, start, assembled))) return assembled;
   const Sweep sweep = world.first_contact(body, start, assembled.translation() - start.translation());
   Eigen::Isometry3d goal = start;
   goal.translation() += sweep.t_stop * (assembled.translation() - start.translation());
@@ -199,8 +214,8 @@ PlanningProblem assembly_task(const geometry::Assembly& assembly, int part, cons
   p.start = Eigen::Isometry3d::Identity();
   p.rho = 0.5 * moving.bbox.sizes().norm();
   const double slack = start_slack(p.noise, p.rho, p.world->eps_c());
-  p.start.translation() = -u * (engagement(*p.world, p.body, moving, box, u, slack) + options.clearance);
-  p.goal = thread_engagement(*p.world, p.body, moving, p.start);
+  p.start.translation() = -u * (engagement(*p.world, p.body, moving, box, u, slack, options.thread_length) + options.clearance);
+  p.goal = thread_engagement(*p.world, p.body, moving, p.start, options.thread_length > 0.0);
   // The workspace bounds the body frame's origin: around both poses and the subassembly.
   Eigen::AlignedBox3d workspace(p.start.translation(), p.start.translation());
   workspace.extend(Eigen::Vector3d::Zero());

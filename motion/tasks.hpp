@@ -23,6 +23,10 @@ struct AssemblyTaskOptions {
   /// Contact tolerance of the task's world, mm (SPEC 5.4: the relations tolerance, which
   /// asm-motion passes); 0: default_eps_c of the moving part (scenes.hpp).
   double eps_c = 0.0;
+  /// The axial length over which the part screws into a present part (the span of both parts'
+  /// threads in a thread patch of the relations, SPEC 3, whatever the part's label), mm; 0: none. A nut modelled with a helical
+  /// thread cannot be pushed home or pulled out straight over that length.
+  double thread_length = 0.0;
 };
 
 /// The shapes and world a task plans in; keep alive while planning (the problem points at it).
@@ -34,8 +38,9 @@ struct TaskWorld {
 /**
  * The assembly task (SPEC 5.8) of part `part` into the parts with present[i] set, all at their
  * assembled poses in A (= W here): the moving body is the part, the goal its assembled pose
- * (identity; for a screw, bolt or nut that interferes there, as cosmetic threads do, where its
- * thread engages: the first contact of the straight insertion), the goal contact state its
+ * (identity; for a screw, bolt, nut or `threaded` part that interferes there, as cosmetic threads
+ * do, or on the straight way in, as modelled helical threads do, where its thread engages: the
+ * first contact of the straight insertion), the goal contact state its
  * contacts there, the start the pre-insertion pose (the
  * assembled pose moved against `insertion`, by steps of 0.5 mm, until the part is out of its fit:
  * clear of the subassembly by the initial belief's 2-sigma reach plus eps_c; then by `clearance`

@@ -254,6 +254,20 @@ TEST(Algorithm2, AShaftFreeBothWaysThroughItsHubComesFromTheSideItsGripperHolds)
   EXPECT_TRUE(testing::placeable(r.motion, 1, {0})) << r.motion.reasons[1];
 }
 
+TEST(Algorithm2, ANutWithAModelledHelicalThreadIsPlacedWhereItsThreadEngages) {
+  // realcad/helical_thread: a round nut (labelled graspable, not nut) on a rod, both with an M16 x 2
+  // thread modelled as helical surfaces 0.05 mm apart. Pushed straight, the nut's flanks meet the
+  // rod's within half a pitch, both on the way in and on the way out; the relations mark the pair
+  // as a thread, so the task ends where the thread engages and the tool turns it home.
+  const geometry::Assembly a =
+      geometry::load_assembly(std::filesystem::path(ASMPLAN_BINARY_DIR) / "datasets" / "realcad" / "helical_thread" / "assembly.json");
+  const relations::RelationSet relations = relations::analyze(a, {});
+  const AssemblyTaskOptions task = subassembly_task_options(relations, 1, {0}, 0.0);
+  EXPECT_NEAR(task.thread_length, 20.0, 0.1);  // the threads' span: the rod's, z 0..20, holds the nut's
+  const Algorithm2Result r = run_algorithm2(a, relations, default_cell(a), testing::quick_options(2));
+  EXPECT_TRUE(testing::placeable(r.motion, 1, {0})) << r.motion.reasons[1];
+}
+
 TEST(Algorithm2, TheTasksUseTheGivenContactToleranceAsEpsC) {
   // SPEC 5.4: eps_c defaults to the relations tolerance (asm-motion data passes it). rho = 15
   // sqrt(3) = 25.98 mm, so the slack is 1 + 0.4534 + eps_c. With eps_c = 0.6 mm (a relations
