@@ -1,6 +1,7 @@
 #include "datasets/chainsaw.hpp"
 
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "datasets/csg.hpp"
@@ -30,6 +31,24 @@ constexpr double kFootTop = 42.0;             // P14's foot is 12 mm thick on th
 constexpr double kShankRadius = 3.0, kHeadRadius = 5.5, kHeadHeight = 4.0;
 constexpr double kBlindHoleDepth = 15.0;
 constexpr double kTipClearance = 3.0;         // bolts end above the bottom of their blind holes
+// Lead-in countersinks at the entries of the motor's two fits (P1's bore at its top face, P3's
+// opening at the recess ceiling): 2.5 mm radial at 35 degrees from the face, as
+// tests/motion/peg_fixture.hpp's, steeper than the friction cone (26.6 degrees) so that a compliant
+// move slides down the cone into the fit (SPEC 5.5), and not at 45 degrees, where contact pairs are
+// counted (CollisionWorld::contacts). They lie under the flange / over the flange top, so every
+// contact keeps its category, DoC and removal directions; only the shoulder areas shrink.
+constexpr double kLeadInRadial = 2.5;
+// Radial play of the motor's two fits, as a drawing's clearance fit has: with none, a particle off
+// the axis by less than eps_c touches the bore all round and jams at the countersink's foot (every
+// horizontal normal is a touching surface); 0.1 mm as tests/motion/peg_fixture.hpp's, well inside
+// the relations tolerance (0.25 mm), so the pairs stay cylinder contacts.
+constexpr double kFitClearance = 0.1;
+const double kLeadInAxial = kLeadInRadial * std::tan(35.0 * static_cast<double>(EIGEN_PI) / 180.0);
+// P14's y stop: a locating rib on the step floor along the wall, against the -y side of P14's foot
+// (y = 20), so that P14 is located in y as in x and z. Its top stays under P1's convex hull (the
+// slanted hull face over the step reaches z = 50 - (x - 140) / 3 = 38.3 at x = 175), so P1's
+// stable placements are unchanged.
+constexpr double kRibX1 = 175.0, kRibY0 = 14.0, kRibY1 = 20.0, kRibTop = 38.0;
 
 // Bolt axes (x, y): P4-P8 through P3, outside the recess and outside P14's arm shadow (y in [20,80]
 // for x >= 40), so they can be driven after P14; P9-P13 through P14's foot (x >= 160).
@@ -52,16 +71,22 @@ Mesh bolt_hole(const Vector2d& xy, const std::vector<double>& levels, int segmen
 
 Mesh housing(const Tessellation& tess) {
   const Mesh block = geometry::box(Vector3d(0, 0, 0), Vector3d(200, 100, kHousingTop));
-  std::vector<Mesh> cutters{geometry::box(Vector3d(kStepX, -1, kStepFloor), Vector3d(201, 101, kHousingTop + 1)),
-                            translated(stacked_cylinder(kBoreRadius, {kBoreBottom, kHousingTop, kHousingTop + 1}, tess.motor),
-                                       kMotorAxis)};
+  // The step cutter leaves the rib standing full height against the wall (a notch in its outline,
+  // counter-clockwise from +z); the second pass trims the rib to its height.
+  const std::vector<Vector2d> step{{kStepX, -1}, {201, -1},      {201, 101},     {kStepX, 101},
+                                   {kStepX, kRibY1}, {kRibX1, kRibY1}, {kRibX1, kRibY0}, {kStepX, kRibY0}};
+  // The bore with its play and countersink: r 20.1 up to the cone, r 22.6 at the top face.
+  const double r = kBoreRadius + kFitClearance;
+  const std::vector<Vector2d> bore{
+      {r, kBoreBottom}, {r, kHousingTop - kLeadInAxial}, {r + kLeadInRadial, kHousingTop}, {r + kLeadInRadial, kHousingTop + 1}};
+  std::vector<Mesh> cutters{prism(step, kStepFloor, kHousingTop + 1), translated(revolved(bore, tess.motor), kMotorAxis)};
   for (const auto& xy : kCoverBolts)
     cutters.push_back(bolt_hole(xy, {kHousingTop - kBlindHoleDepth, kHousingTop, kHousingTop + 1}, tess.bolt));
-  // The step's blind holes overlap the step cutter, so they go in a second pass.
-  std::vector<Mesh> step_holes;
+  // The rib's trim and the step's blind holes overlap the step cutter, so they go in a second pass.
+  std::vector<Mesh> second{geometry::box(Vector3d(kStepX, kRibY0 - 1, kRibTop), Vector3d(kRibX1 + 1, kRibY1 + 1, kHousingTop + 1))};
   for (const auto& xy : kMotorCoverBolts)
-    step_holes.push_back(bolt_hole(xy, {kStepFloor - kBlindHoleDepth, kStepFloor, kStepFloor + 1}, tess.bolt));
-  return difference(difference(block, cutters), step_holes);
+    second.push_back(bolt_hole(xy, {kStepFloor - kBlindHoleDepth, kStepFloor, kStepFloor + 1}, tess.bolt));
+  return difference(difference(block, cutters), second);
 }
 
 Mesh motor(const Tessellation& tess) {
@@ -74,9 +99,15 @@ Mesh motor(const Tessellation& tess) {
 Mesh cover(const Tessellation& tess) {
   const Mesh plate = geometry::box(Vector3d(0, 0, kHousingTop), Vector3d(kStepX, 100, kCoverTop));
   // One stepped cutter: the recess over the flange (its ceiling rests on the flange) and the
-  // opening the motor body passes through; rings on the plate's bottom and top faces.
-  const std::vector<Vector2d> opening{{kRecessRadius, kHousingTop - 1}, {kRecessRadius, kHousingTop}, {kRecessRadius, kFlangeTop},
-                                      {kBodyRadius, kFlangeTop},        {kBodyRadius, kCoverTop},     {kBodyRadius, kCoverTop + 1}};
+  // opening the motor body passes through, with its countersink at the ceiling, where the body
+  // enters; rings on the plate's bottom and top faces.
+  const std::vector<Vector2d> opening{{kRecessRadius, kHousingTop - 1},
+                                      {kRecessRadius, kHousingTop},
+                                      {kRecessRadius, kFlangeTop},
+                                      {kBodyRadius + kFitClearance + kLeadInRadial, kFlangeTop},
+                                      {kBodyRadius + kFitClearance, kFlangeTop + kLeadInAxial},
+                                      {kBodyRadius + kFitClearance, kCoverTop},
+                                      {kBodyRadius + kFitClearance, kCoverTop + 1}};
   std::vector<Mesh> cutters{translated(revolved(opening, tess.motor), kMotorAxis)};
   for (const auto& xy : kCoverBolts)
     cutters.push_back(bolt_hole(xy, {kHousingTop - 1, kHousingTop, kCoverTop, kCoverTop + 1}, tess.bolt));
@@ -123,17 +154,24 @@ ExpectedRemoval loose(const std::string& part, const std::string& reference, std
 Expected ground_truth() {
   const Vector3d up(0, 0, 1), down(0, 0, -1);
   Expected e;
-  // Kinematic DoC: shaft + shoulder 9 (+Tz, +-Rz free), a plane 5, the L seat 8, a bare shank 8.
-  e.contacts = {{"P1", "P2", "cylinder", 8, 9, {}, {}},    {"P1", "P3", "plane", 5, 5, {}, {}},
-                {"P1", "P14", "two_planes", 8, 8, {}, {}}, {"P2", "P3", "cylinder", 8, 9, {}, {}},
+  // Kinematic DoC: shaft + shoulder 9 (+Tz, +-Rz free), a plane 5, the corner seat 9 (+Tx, +Ty,
+  // +Tz free), a bare shank 8.
+  e.contacts = {{"P1", "P2", "cylinder", 8, 9, {}, {}},      {"P1", "P3", "plane", 5, 5, {}, {}},
+                {"P1", "P14", "three_planes", 9, 9, {}, {}}, {"P2", "P3", "cylinder", 8, 9, {}, {}},
                 {"P2", "P14", "plane", 5, 5, {}, {}},      {"P3", "P14", "plane", 5, 5, {}, {}}};
   e.precedences = {{"P2", "P3"}, {"P2", "P14"}, {"P3", "P14"}};
   e.witnesses = {{"P2", {"P1", "P3"}}, {"P2", {"P1", "P14"}}, {"P3", {"P1", "P2", "P14"}}};
-  // P3 on P1's top face: the upper half-space; P14 in its L seat: the quarter space v_x, v_z >= 0
-  // (README: removal); the reverse entries are the same cones negated.
-  const Vector3d out_of_seat(1, 0, 0);
-  e.removal = {tight("P2", "P1", up),  tight("P1", "P2", down), loose("P3", "P1", {up}),  loose("P1", "P3", {down}),
-               loose("P14", "P1", {out_of_seat, up}), loose("P1", "P14", {-out_of_seat, down}),      tight("P3", "P2", up), tight("P2", "P3", down),
+  // P3 on P1's top face: the upper half-space; P14 in its corner seat (floor, wall, rib): the octant
+  // v_x, v_y, v_z >= 0 (README: removal); the reverse entries are the same cones negated.
+  const Vector3d off_wall(1, 0, 0), off_rib(0, 1, 0);
+  e.removal = {tight("P2", "P1", up),
+               tight("P1", "P2", down),
+               loose("P3", "P1", {up}),
+               loose("P1", "P3", {down}),
+               loose("P14", "P1", {off_wall, off_rib, up}),
+               loose("P1", "P14", {-off_wall, -off_rib, down}),
+               tight("P3", "P2", up),
+               tight("P2", "P3", down),
                loose("P14", "P2"),     loose("P2", "P14"),      loose("P14", "P3"),  loose("P3", "P14")};
   for (std::size_t i = 0; i < 10; ++i) {
     const std::string b = bolt_name(i);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -171,9 +172,11 @@ TEST(RestingPoses, FlatMeshHasNone) {
 
 // The chainsaw's base housing P1 (datasets/chainsaw/README.md: 200 x 100 x 50, the rear step
 // x 140..200 lowered to z = 30, so the top face is x 0..140), centre of mass c. Its hull's faces:
-// underside (margin 50, the half width; height c_z), top (margin 140 - c_x, height 50 - c_z),
-// the two sides (margin c_z, height 50), the front end (margin c_z, height c_x); the rear end and
-// the slope down to the step do not hold c. Placements: assembled (on the underside), top, sides.
+// underside (margin min(c_y, 100 - c_y), about the half width; height c_z), top (margin 140 - c_x,
+// height 50 - c_z), the two sides (margin c_z, height c_y on y = 0, 100 - c_y on y = 100), the front
+// end (margin c_z, height c_x); the rear end and the slope down to the step do not hold c (P14's
+// locating rib on the step, y 14..20, stays inside the hull but moves c_y off 50 by 0.07 mm).
+// Placements: assembled (on the underside), top, sides.
 TEST(Placements, ChainsawBaseHasFourDistinctPlacements) {
   const std::filesystem::path file = std::filesystem::path(ASMPLAN_BINARY_DIR) / "datasets/chainsaw/assembly.json";
   const geometry::Assembly chainsaw = geometry::load_assembly(file);
@@ -185,15 +188,17 @@ TEST(Placements, ChainsawBaseHasFourDistinctPlacements) {
   ASSERT_EQ(poses.size(), 5u);
   const Eigen::Vector3d down[5] = {-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
                                    -Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitX()};
-  const double margin[5] = {50.0, 140.0 - c.x(), c.z(), c.z(), c.z()};
-  const double height[5] = {c.z(), 50.0 - c.z(), 50.0, 50.0, c.x()};
+  const double margin[5] = {std::min(c.y(), 100.0 - c.y()), 140.0 - c.x(), c.z(), c.z(), c.z()};
   for (std::size_t i = 0; i < 5; ++i) {
-    // The two sides tie; either may come first.
+    // The two sides tie in margin; either may come first.
     EXPECT_TRUE(parallel(poses[i].down_A, down[i]) || (i == 2 && parallel(poses[i].down_A, down[3])) ||
                 (i == 3 && parallel(poses[i].down_A, down[2]))) << i;
+    const double side_height = poses[i].down_A.y() > 0 ? 100.0 - c.y() : c.y();
+    const double height[5] = {c.z(), 50.0 - c.z(), side_height, side_height, c.x()};
     EXPECT_NEAR(poses[i].margin, margin[i], 1e-6) << i;
     EXPECT_NEAR(poses[i].height, height[i], 1e-6) << i;
   }
+  EXPECT_NEAR(c.y(), 50.0, 0.1);  // the rib's 1680 mm^3 at y = 17 against ~0.8e6 mm^3
 
   const std::vector<Placement> result = placements(base);
   ASSERT_EQ(result.size(), 4u);
