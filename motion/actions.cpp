@@ -423,21 +423,29 @@ ParticleEnd slide_particle(const ActionContext& c, const Particle& p, const Disp
   return out;
 }
 
-/// The pairs a particle arrives at: at its end pose, not in its start state, and met head-on
-/// (the static normal within 60 degrees of opposing the particle's travel). Walls it merely
-/// passed along within eps_c (a pin going down a hole beside its wall) are not arrivals.
+/// The contacts a particle arrives at: pairs at its end pose, not in its start state, met head-on
+/// (the static normal within 60 degrees of opposing the particle's travel), counted by distinct
+/// static normal directions (within kSameNormal): faces with one normal met at once are one
+/// contact plane, as a part seated on two parallel faces (the chainsaw's P3 on P1's top face and
+/// on the motor's flange, P14's foot on the step floor and its arm on the motor) lands on one plane
+/// whatever the faces' feature ids; SPEC 3.2 counts a pair's normal directions the same way. Walls
+/// it merely passed along within eps_c (a pin going down a hole beside its wall) are not arrivals.
 std::size_t arrivals(const ActionContext& c, const Particle& start, const Isometry3d& end) {
+  constexpr double kSameNormal = 5.0 * std::numbers::pi / 180.0;
   thread_local std::vector<ContactPair> pairs;
   c.world->contacts(*c.body, end, pairs);
   const Vector3d travel = end.translation() - start.T_WB.translation();
   const Vector3d u = travel.norm() > 1e-9 ? Vector3d(travel.normalized()) : Vector3d::Zero();
-  std::size_t n = 0;
+  std::vector<Vector3d> directions;
   for (const ContactPair& pair : pairs) {
     const std::pair<Feature, Feature> key{pair.moving, pair.fixed};
     if (std::binary_search(start.contact.pairs.begin(), start.contact.pairs.end(), key)) continue;
-    if (pair.normal.dot(u) < -0.5) ++n;
+    if (pair.normal.dot(u) >= -0.5) continue;
+    const bool known = std::any_of(directions.begin(), directions.end(),
+                                   [&](const Vector3d& d) { return d.dot(pair.normal) > std::cos(kSameNormal); });
+    if (!known) directions.push_back(pair.normal);
   }
-  return n;
+  return directions.size();
 }
 
 }  // namespace

@@ -75,9 +75,10 @@ struct ActionResult {
  * degrees of lying flat on a planar static face is turned flat about its lowest corner (a
  * compliant wrist pressed onto a face), which is how contact localises orientation.
  * Rejected (status != ok) when a particle penetrates, leaves the workspace, or for connect and
- * guarded arrives at more than one contact pair it did not start with (arrivals: pairs met
- * head-on, the static normal within 60 degrees of opposing the travel; a wall passed along
- * within eps_c is no arrival). The CERRT rule (particles
+ * guarded arrives at more than one contact it did not start with (arrivals: pairs met head-on,
+ * the static normal within 60 degrees of opposing the travel, counted by distinct normal
+ * directions, so two parallel faces met at once are one; a wall passed along within eps_c is no
+ * arrival). The CERRT rule (particles
  * in different contact states) is the planner's, which may split instead (ConCERRT).
  */
 ActionResult execute(const ActionContext& context, const Belief& from, const Action& action, std::uint64_t seed);

@@ -117,10 +117,11 @@ double mean_distance_to_mean(const Belief& belief, double rho) {
   return sum / static_cast<double>(belief.particles.size());
 }
 
-PoseError max_error(const Belief& belief, const Isometry3d& goal) {
+PoseError max_error(const Belief& belief, const Isometry3d& goal, const Eigen::Vector3d& centre) {
   PoseError e;
+  const Eigen::Vector3d at_goal = goal * centre;
   for (const Particle& q : belief.particles) {
-    e.position = std::max(e.position, (q.T_WB.translation() - goal.translation()).norm());
+    e.position = std::max(e.position, (q.T_WB * centre - at_goal).norm());
     e.angle = std::max(e.angle, Eigen::AngleAxisd(goal.linear().transpose() * q.T_WB.linear()).angle());
   }
   return e;

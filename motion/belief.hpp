@@ -57,12 +57,14 @@ Matrix6d covariance(const Belief& belief, double rho);
 double position_spread(const Belief& belief);
 /// d_mu of SPEC 5.7: the mean tangent-space distance of the particles to their mean, mm.
 double mean_distance_to_mean(const Belief& belief, double rho);
-/// The largest position and angle error of a particle from `goal` (goal tests, SPEC 5.6).
+/// The largest position and angle error of a particle from `goal` (goal tests, SPEC 5.6): the
+/// position error of the body point `centre` (B frame), the angle of the relative rotation.
 struct PoseError {
   double position = 0.0;  ///< mm
   double angle = 0.0;     ///< rad
 };
-PoseError max_error(const Belief& belief, const Eigen::Isometry3d& goal);
+PoseError max_error(const Belief& belief, const Eigen::Isometry3d& goal,
+                    const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
 
 /// A seeded generator for particle `index` of a draw named by `seed`: every particle has its own
 /// stream, so results do not depend on the order or the threads the particles run on.

@@ -182,6 +182,7 @@ PlanningProblem assembly_task(const geometry::Assembly& assembly, int part, cons
   p.goal = Eigen::Isometry3d::Identity();
   p.start = Eigen::Isometry3d::Identity();
   p.rho = 0.5 * moving.bbox.sizes().norm();
+  p.centre = moving.bbox.center();  // B = A here: goal errors at the part, not at A's origin
   const double slack = start_slack(p.noise, p.rho, p.world->eps_c());
   p.start.translation() = -u * (engagement(*p.world, p.body, moving, box, u, slack) + options.clearance);
   // The workspace bounds the body frame's origin: around both poses and the subassembly.

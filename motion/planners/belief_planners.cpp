@@ -237,8 +237,8 @@ class BeliefPlanner final : public Planner {
     if (m < 0) return;
     const Belief& target = vertices_[static_cast<std::size_t>(best)].belief;
     const Belief& got = vertices_[static_cast<std::size_t>(m)].belief;
-    const PoseError spread = max_error(target, means_[static_cast<std::size_t>(best)]);
-    const PoseError e = max_error(got, means_[static_cast<std::size_t>(best)]);
+    const PoseError spread = max_error(target, means_[static_cast<std::size_t>(best)], problem_.centre);
+    const PoseError e = max_error(got, means_[static_cast<std::size_t>(best)], problem_.centre);
     const bool same_state = std::all_of(got.particles.begin(), got.particles.end(),
                                         [&](const Particle& p) { return p.contact == target.particles.front().contact; });
     if (same_state && e.position <= problem_.goal_position + spread.position &&

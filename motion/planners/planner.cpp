@@ -58,7 +58,7 @@ std::unique_ptr<Planner> make_planner(std::string_view name) {
 
 bool at_goal(const PlanningProblem& problem, const Belief& belief) {
   if (belief.particles.empty()) return false;
-  const PoseError e = max_error(belief, problem.goal);
+  const PoseError e = max_error(belief, problem.goal, problem.centre);
   if (e.position > problem.goal_position || e.angle > problem.goal_angle) return false;
   const auto& goal = problem.goal_contact.pairs;
   return std::all_of(belief.particles.begin(), belief.particles.end(), [&](const Particle& p) {

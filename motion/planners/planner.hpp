@@ -30,6 +30,11 @@ struct PlanningProblem {
   /// Pairs every goal particle's contact state must include (SPEC 5.6: assembly); empty: none.
   ContactState goal_contact;
   double rho = 1.0;  ///< the held part's bounding radius, mm (SPEC 5.5)
+  /// The body point (B frame) whose position the goal test measures (SPEC 5.6's position error):
+  /// the held part's centre when B is far from it (an assembly task's B is the product frame A,
+  /// where a part's free turn about its own axis, a motor's in its bore, would read as a
+  /// displacement of the lever arm from A's origin); B's origin by default.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   NoiseModel noise;
   int particles = 20;     ///< N (SPEC 5.5)
   double gamma = 0.95;    ///< CERRT's weight of uncertainty against distance (SPEC 5.6, 5.8)

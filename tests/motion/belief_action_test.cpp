@@ -5,7 +5,9 @@
 #include <oneapi/tbb/global_control.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "motion/actions.hpp"
 #include "motion/belief.hpp"
@@ -182,6 +184,40 @@ TEST(Actions, ConnectIntoACornerTouchingTwoNewFeaturesIsRejected) {
   c.noise.sigma_motion = 0.0;
   const ActionResult r = execute(c, b, {ActionKind::connect, pose({-160, 0, -60})}, 0);
   EXPECT_EQ(r.status, ActionStatus::new_contacts);
+}
+
+TEST(Actions, ConnectOntoTwoParallelFacesAtOnceIsOneArrival) {
+  // Two plates, both with their top at z = 0 and 20 mm apart (two static bodies, two features):
+  // the cube straddling the gap lands on both at once, one contact plane (normal +z), accepted and
+  // stopped on them; the corner test above (normals +z and +x) is two.
+  const CollisionWorld world({{make_shape("left", box({-100, -100, -20}, {-10, 100, 0})), Isometry3d::Identity()},
+                              {make_shape("right", box({10, -100, -20}, {100, 100, 0})), Isometry3d::Identity()}},
+                             kEps);
+  const MovingBody body = body_of(make_shape("block", box({-30, -10, -10}, {30, 10, 10})));
+  const Belief b = point_belief(world, body, pose({0, 0, 40}), 1);
+  ActionContext c = context_of(world, body);
+  c.noise.sigma_motion = 0.0;
+  const ActionResult r = execute(c, b, {ActionKind::connect, pose({0, 0, -40})}, 0);
+  ASSERT_EQ(r.status, ActionStatus::ok);
+  const Particle& p = r.belief.particles.front();
+  EXPECT_NEAR(extreme(body, p.T_WB, 2, 1.0), 0.0, kEps);  // its underside on both tops
+  EXPECT_EQ(p.contact.pairs.size(), 2u);                   // two features, one plane
+}
+
+TEST(Belief, GoalErrorIsMeasuredAtTheGivenBodyPoint) {
+  // A part whose body frame is 86 mm from it (an assembly task's B is the product frame): a 0.8
+  // degree turn about its own vertical axis through c = (70, 50, 0) moves B's origin by
+  // 2 |c| sin(0.4 deg) = 1.204 mm and the part's centre not at all.
+  const Vector3d c(70, 50, 0);
+  Isometry3d T = Isometry3d::Identity();
+  T.translate(c).rotate(Eigen::AngleAxisd(0.8 * std::numbers::pi / 180.0, Vector3d::UnitZ())).translate(-c);
+  Belief b;
+  b.particles.push_back({T, {}});
+  const PoseError at_origin = max_error(b, Isometry3d::Identity());
+  const PoseError at_centre = max_error(b, Isometry3d::Identity(), c);
+  EXPECT_NEAR(at_origin.position, 2 * c.norm() * std::sin(0.4 * std::numbers::pi / 180.0), 1e-9);
+  EXPECT_NEAR(at_centre.position, 0.0, 1e-9);
+  EXPECT_NEAR(at_centre.angle, 0.8 * std::numbers::pi / 180.0, 1e-12);
 }
 
 TEST(Belief, SplitOf14And6GivesSiblingsOfReachabilityPoint7AndPoint3) {
