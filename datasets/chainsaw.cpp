@@ -40,9 +40,11 @@ constexpr double kTipClearance = 3.0;         // bolts end above the bottom of t
 constexpr double kLeadInRadial = 2.5;
 // Radial play of the motor's two fits, as a drawing's clearance fit has: with none, a particle off
 // the axis by less than eps_c touches the bore all round and jams at the countersink's foot (every
-// horizontal normal is a touching surface); 0.1 mm as tests/motion/peg_fixture.hpp's, well inside
-// the relations tolerance (0.25 mm), so the pairs stay cylinder contacts.
-constexpr double kFitClearance = 0.1;
+// horizontal normal is a touching surface). 0.2 mm: more than the touching tolerance of the
+// compliant moves (eps_c / 4 = 0.14 mm for P2's eps_c 0.57; with 0.1 mm the cone's facets at the
+// sides of a particle off the axis count as touching and wedge it at the foot), and inside the
+// relations tolerance (0.25 mm), so the pairs stay cylinder contacts.
+constexpr double kFitClearance = 0.2;
 const double kLeadInAxial = kLeadInRadial * std::tan(35.0 * static_cast<double>(EIGEN_PI) / 180.0);
 // P14's y stop: a locating rib on the step floor along the wall, against the -y side of P14's foot
 // (y = 20), so that P14 is located in y as in x and z. Its top stays under P1's convex hull (the
@@ -75,7 +77,7 @@ Mesh housing(const Tessellation& tess) {
   // counter-clockwise from +z); the second pass trims the rib to its height.
   const std::vector<Vector2d> step{{kStepX, -1}, {201, -1},      {201, 101},     {kStepX, 101},
                                    {kStepX, kRibY1}, {kRibX1, kRibY1}, {kRibX1, kRibY0}, {kStepX, kRibY0}};
-  // The bore with its play and countersink: r 20.1 up to the cone, r 22.6 at the top face.
+  // The bore with its play and countersink: r 20.2 up to the cone, r 22.7 at the top face.
   const double r = kBoreRadius + kFitClearance;
   const std::vector<Vector2d> bore{
       {r, kBoreBottom}, {r, kHousingTop - kLeadInAxial}, {r + kLeadInRadial, kHousingTop}, {r + kLeadInRadial, kHousingTop + 1}};

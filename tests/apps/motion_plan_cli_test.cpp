@@ -86,12 +86,12 @@ TEST_F(MotionPlanCli, RrtConnectWritesTheMotorsPolicy) {
   }
   EXPECT_EQ(p["beliefs"][path[0].get<std::size_t>()]["parent"], -1);
 
-  // Start: the boss (r 20, z 30..50 in P1's bore r 20.1, whose countersink rises at 35 degrees
-  // from (r 20.1, z 48.25) to the top face, datasets/chainsaw/README.md) lifted by s is closest to
-  // the cone: its bottom rim (20, 30 + s) is 0.1 sin 35 + (s - 18.25) cos 35 from it. It is out of
+  // Start: the boss (r 20, z 30..50 in P1's bore r 20.2, whose countersink rises at 35 degrees
+  // from (r 20.2, z 48.25) to the top face, datasets/chainsaw/README.md) lifted by s is closest to
+  // the cone: its bottom rim (20, 30 + s) is 0.2 sin 35 + (s - 18.25) cos 35 from it. It is out of
   // its fit at the first half-millimetre step where that reaches the start slack 2 sigma_0 +
   // 2 sigma_angle rho + eps_c (motion/tasks.cpp) = 1 + 2 x 0.5 deg x 57.2 mm (rho = half of P2's
-  // box diagonal |(64, 64, 70)|) + 0.572 mm (eps_c, 0.005 x the diagonal) = 2.57 mm: s >= 21.32,
+  // box diagonal |(64, 64, 70)|) + 0.572 mm (eps_c, 0.005 x the diagonal) = 2.57 mm: s >= 21.25,
   // i.e. 21.5 mm; plus the 5 mm pre-insertion clearance: z = 26.5, no contact.
   const json& start = p["beliefs"][path.front().get<std::size_t>()];
   expect_translation(start["mean"], 0.0, 0.0, 26.5);

@@ -258,7 +258,7 @@ TEST(ChainsawDataset, EveryPartIsClosedOrientedAndNotSelfIntersecting) {
 
 TEST(ChainsawDataset, VolumesAreThoseOfTheDrawing) {
   // datasets/chainsaw/README.md: prisms of the tessellated circles (32 bolt, 48 motor segments).
-  // The motor's fits have 0.1 mm radial play (bore r 20.1, opening r 26.1); their lead-in
+  // The motor's fits have 0.2 mm radial play (bore r 20.2, opening r 26.2); their lead-in
   // countersinks are frustums of similar 48-gons, 2.5 mm radial over h = 2.5 tan 35 deg:
   // V = h/3 (A1 + A2 + sqrt(A1 A2)); the locating rib adds a 35 x 6 x 8 box to P1.
   const double bolt_hole = ngon_area(3, 32);
@@ -269,10 +269,10 @@ TEST(ChainsawDataset, VolumesAreThoseOfTheDrawing) {
   };
   const double rib = 35.0 * 6 * 8;
   const double p1 =
-      200.0 * 100 * 50 - 60.0 * 100 * 20 + rib - ngon_area(20.1, 48) * (25 - h) - frustum(20.1, 22.6) - 10 * bolt_hole * 15;
+      200.0 * 100 * 50 - 60.0 * 100 * 20 + rib - ngon_area(20.2, 48) * (25 - h) - frustum(20.2, 22.7) - 10 * bolt_hole * 15;
   const double p2 = ngon_area(20, 48) * 20 + ngon_area(32, 48) * 6 + ngon_area(26, 48) * 44;
   const double p3 =
-      140.0 * 100 * 14 - ngon_area(34, 48) * 6 - frustum(28.6, 26.1) - ngon_area(26.1, 48) * (8 - h) - 5 * bolt_hole * 14;
+      140.0 * 100 * 14 - ngon_area(34, 48) * 6 - frustum(28.7, 26.2) - ngon_area(26.2, 48) * (8 - h) - 5 * bolt_hole * 14;
   const double p14 = (60.0 * 12 + 20.0 * 58 + 120.0 * 10) * 60 - 5 * bolt_hole * 12;
   const double cover_bolt = bolt_hole * 26 + ngon_area(5.5, 32) * 4, foot_bolt = bolt_hole * 24 + ngon_area(5.5, 32) * 4;
   const Dataset& d = coarse();
