@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <string>
+#include <string_view>
 
 #include "geometry/errors.hpp"
 #include "motion/planners/planner.hpp"
@@ -112,6 +114,9 @@ struct TrayFailures {
            " out of the arm's reach; first: " + first + ")";
   }
 };
+
+/// A transport's `why` when a present part blocks its grasp class (tool_reaches_or_blocked reads it).
+constexpr std::string_view kBlockedTransport = "transport: a present part blocks the grasp";
 
 /// The grasp that stands for the class of `blockers` among `classes` (candidates in quality order,
 /// placements in order): SPEC 5.8 picks from the approach pose above the tray, so the first whose
@@ -268,7 +273,7 @@ std::vector<PlannedToolTask> plan_transports(const geometry::Assembly& assembly,
     if (!plan.solved || !blockers.empty()) {
       PlannedToolTask skipped;
       skipped.grasp = grasp;
-      skipped.why = plan.solved ? "transport: a present part blocks the grasp (" + blockers + ")"
+      skipped.why = plan.solved ? std::string(kBlockedTransport) + " (" + blockers + ")"
                                 : "transport: the assembly task is not solved";
       out.push_back(std::move(skipped));
       continue;
@@ -349,7 +354,7 @@ PlannedSubassembly plan_along(const geometry::Assembly& assembly, const Cell& ce
 /// a present part blocks its grasp (which no other way in mends).
 bool tool_reaches_or_blocked(const PlannedSubassembly& plan) {
   const bool blocked = !plan.transports.empty() && std::all_of(plan.transports.begin(), plan.transports.end(), [](const PlannedToolTask& t) {
-    return t.why.rfind("transport: a present part blocks", 0) == 0;
+    return t.why.rfind(kBlockedTransport, 0) == 0;
   });
   return blocked || std::any_of(plan.transports.begin(), plan.transports.end(), [](const PlannedToolTask& t) { return t.solved; });
 }
