@@ -151,8 +151,12 @@ Tray grid_tray(const geometry::Assembly& assembly, const std::vector<std::size_t
   tray.floor = kTrayFloor;
   const double depth = std::clamp(kPocketDepthFraction * size.z(), kPocketDepthMin, kPocketDepthMax);
   const double clearance = size.z() - depth < pads_past_contact(pad_length) ? kLowPartPocketClearance : kPocketClearance;
-  const double pitch_x = size.x() + clearance, pitch_y = size.y() + clearance;
-  tray.pocket = Vector3d(columns * pitch_x + clearance, rows * pitch_y + clearance, depth);
+  // Between two parts of a group the open finger of a grasp on one stands beside the other, which
+  // rises above the rim as high as the grasped one: it needs the low part's room whatever the height.
+  const bool gripped = tool_for(first.label) == Tool::gripper && members.size() > 1;
+  const double between = gripped ? std::max(clearance, kLowPartPocketClearance) : clearance;
+  const double pitch_x = size.x() + between, pitch_y = size.y() + between;
+  tray.pocket = Vector3d(columns * pitch_x - between + 2.0 * clearance, rows * pitch_y - between + 2.0 * clearance, depth);
   for (std::size_t k = 0; k < members.size(); ++k) {
     const geometry::Part& part = assembly.parts[members[k]];
     const auto column = static_cast<int>(k % static_cast<std::size_t>(columns));
