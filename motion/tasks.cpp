@@ -21,8 +21,9 @@ double start_slack(const NoiseModel& noise, double rho, double eps_c) {
 
 /// How far the part moves against the insertion u from its assembled pose until it is out of its
 /// fit (clearance >= slack): the first multiple of 0.5 mm that is; the first one at which the
-/// straight way out collides, when it does before and the assembled pose does not (the approach
-/// is blocked: the start collides, blocked_start); at most the widths of the part and of the
+/// straight way out collides beyond `thread_length` (which a thread leaves turning), when it does
+/// before and the assembled pose does not (the approach is blocked: the start collides,
+/// blocked_start); at most the widths of the part and of the
 /// subassembly's box along u together (past which nothing can touch).
 double engagement(const CollisionWorld& world, const MovingBody& body, const geometry::Part& part,
                   const Eigen::AlignedBox3d& subassembly, const Eigen::Vector3d& u, double slack, double thread_length) {
