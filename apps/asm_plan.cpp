@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <limits>
 #include <optional>
 #include <string>
 #include <tbb/global_control.h>
@@ -20,7 +19,6 @@
 #include "apps/trial_limits.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
-#include "geometry/units.hpp"
 #include "motion/algorithm2.hpp"
 #include "parallel/jobs.hpp"
 #include "relations/analyze.hpp"
@@ -64,8 +62,7 @@ int run_plan(PlanRun& o) {
     std::fprintf(stderr, "asm-plan: motion: %zu/%zu plans, %.1f s, about %.0f s left\n", done, total, seconds,
                  seconds / static_cast<double>(done) * static_cast<double>(total - done));
   };
-  // SPEC 5.4: the motion worlds' eps_c is the relations tolerance (one per assembly, SPEC 3), as in asm-motion data.
-  o.motion.eps_c = relations.tolerance * geometry::millimetres_per_unit(relations.unit).value_or(1.0);
+  o.motion.eps_c = motion_eps_c(relations, o.input);
   motion::Algorithm2Result motion = motion::run_algorithm2(assembly, relations, cell, o.motion);
   for (const std::string& warning : motion.warnings)
     if (root) std::cerr << "asm-plan: warning: " << warning << "\n";
@@ -124,10 +121,8 @@ int main(int argc, char** argv) {
     app.add_option("--particles", o.motion.particles, "particles per belief N (SPEC 5.5)")->capture_default_str();
     cli::add_whole_number(app, "--trials", o.trials.trials, 1, cli::kMaxTrials, "sequencing trials T^i");
     cli::add_whole_number(app, "--generations", o.trials.generations, 1, cli::kMaxGenerations, "generations per trial T^g");
-    cli::add_whole_number(app, "--seed", o.motion.seed, 0, std::numeric_limits<std::uint64_t>::max(),
-                          "seed of the motion plans and the trials");
-    cli::add_whole_number(app, "--threads", o.threads, 1, cli::kMaxThreads, "worker threads (default: all cores); results do not depend on it")
-        ->default_str("");
+    cli::add_seed(app, o.motion.seed, "seed of the motion plans and the trials");
+    cli::add_threads(app, o.threads);
     if (!cli::parse(app, argc, argv)) return 0;
     o.trials.seed = o.motion.seed;
     return cli::run_plan(o);

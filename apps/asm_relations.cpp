@@ -256,7 +256,7 @@ int main(int argc, char** argv) {
     app.add_option("--tolerance", o.tolerance, "contact tolerance eps in the input's unit (default: SPEC 3, 0.1 % of the assembly's bounding-box diagonal)");
     app.add_option("--frame", o.frame, "frame of the 12 elementary motions: contact (default) or world")
         ->check(CLI::IsMember({"contact", "world"}));
-    cli::add_whole_number(app, "--threads", o.threads, 1, cli::kMaxThreads, "worker threads (default: all cores)")->default_str("");
+    cli::add_threads(app, o.threads);
     auto* compare = app.add_flag("--compare", o.compare,
                                  "print table vs kinematic DoC per contacting pair and per category, over all inputs");
     app.add_option("--compare-csv", o.compare_csv, "with --compare: write the pairs as CSV (summary beside it)")

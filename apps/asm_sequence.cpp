@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <string>
 
@@ -112,9 +111,8 @@ int run(int argc, char** argv) {
   app.add_option("--init", init, "initial population: ccgi | random")->capture_default_str();
   app.add_option("--objectives", objectives, "objectives to minimise: any of d,e,u")->capture_default_str();
   app.add_option("--feasibility", feasibility, "sequence and motion feasibility: strict | pairwise")->capture_default_str();
-  cli::add_whole_number(app, "--seed", options.seed, 0, std::numeric_limits<std::uint64_t>::max(), "seed; trial t runs from (seed, t)");
-  cli::add_whole_number(app, "--threads", options.threads, 1, cli::kMaxThreads, "worker threads (default: all cores); results do not depend on it")
-      ->default_str("");
+  cli::add_seed(app, options.seed, "seed; trial t runs from (seed, t)");
+  cli::add_threads(app, options.threads);
   std::string checkpoint;
   app.add_option("--checkpoint", checkpoint, "file recording finished trials; a run started again with it resumes");
   if (!cli::parse(app, argc, argv)) return 0;

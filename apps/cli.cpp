@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <system_error>
 #include <type_traits>
 
@@ -66,6 +67,17 @@ CLI::Option* add_whole_number(CLI::App& app, const std::string& name, std::uint6
           name, [&target, option, low, high](const std::string& text) { target = whole_number(option, text, low, high); },
           description)
       ->default_str(std::to_string(target));
+}
+
+CLI::Option* add_threads(CLI::App& app, std::uint64_t& target) {
+  constexpr std::uint64_t kMaxThreads = 4096;
+  return add_whole_number(app, "--threads", target, 1, kMaxThreads,
+                          "worker threads (default: all cores); results do not depend on it")
+      ->default_str("");
+}
+
+CLI::Option* add_seed(CLI::App& app, std::uint64_t& target, const std::string& description) {
+  return add_whole_number(app, "--seed", target, 0, std::numeric_limits<std::uint64_t>::max(), description);
 }
 
 namespace {

@@ -26,13 +26,14 @@ bool parse(CLI::App& app, int argc, char** argv);
 /// not wrapped or rounded); throws InputError "<option> must be a whole number in low..high, not 'text'".
 std::uint64_t whole_number(const std::string& option, const std::string& text, std::uint64_t low, std::uint64_t high);
 
-/// More worker threads than this is a typo, not a machine (oneTBB would try to start them).
-inline constexpr std::uint64_t kMaxThreads = 4096;
-
 /// An unsigned option (counts, seeds, threads) read by whole_number into `target`, whose value is the
 /// default shown: CLI11's own conversion would wrap "-1" into 2^64 - 1 and start an endless run.
 CLI::Option* add_whole_number(CLI::App& app, const std::string& name, std::uint64_t& target, std::uint64_t low,
                               std::uint64_t high, const std::string& description);
+/// --threads, 1..4096 (more is a typo, not a machine: oneTBB would try to start them); `target` keeps 0 (oneTBB's default: all cores) when not given.
+CLI::Option* add_threads(CLI::App& app, std::uint64_t& target);
+/// --seed: any 64-bit value.
+CLI::Option* add_seed(CLI::App& app, std::uint64_t& target, const std::string& description);
 
 /**
  * The files one run writes (issue 12), all or nothing:

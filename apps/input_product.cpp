@@ -2,10 +2,13 @@
 // loaded structures field by field, doubles by their bits (parallel/bytes.hpp): a decoded
 // assembly or cell is exactly the one rank 0 loaded, whatever the file format behind it.
 #include "apps/inputs.hpp"
+#include "geometry/errors.hpp"
 #include "geometry/load.hpp"
+#include "geometry/units.hpp"
 #include "motion/cell.hpp"
 #include "parallel/bytes.hpp"
 #include "parallel/jobs.hpp"
+#include "relations/relation_set.hpp"
 
 namespace asmplan::cli {
 
@@ -236,6 +239,12 @@ geometry::Assembly load_assembly_on_root(const std::filesystem::path& input, con
 motion::Cell cell_on_root(const std::string& file, const geometry::Assembly& assembly) {
   if (file.empty()) return motion::default_cell(assembly);
   return decode_cell(parallel::from_root([&] { return encode_cell(motion::read_cell(file, assembly)); }));
+}
+
+double motion_eps_c(const relations::RelationSet& relations, const std::string& what) {
+  const auto mm = geometry::millimetres_per_unit(relations.unit);
+  if (!mm) throw InputError(what + ": unknown unit '" + relations.unit + "'");
+  return relations.tolerance * *mm;
 }
 
 }  // namespace asmplan::cli

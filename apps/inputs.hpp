@@ -29,6 +29,11 @@ namespace asmplan::cli {
 /// Implemented in apps/input_relations.cpp (asmplan_cli: no geometry needed).
 relations::RelationSet read_relations_on_root(const std::filesystem::path& file);
 
+/// SPEC 5.4: the motion worlds' eps_c, the relations' one tolerance per assembly (SPEC 3) in mm.
+/// @throws InputError "<what>: unknown unit 'u'" for a unit geometry::millimetres_per_unit lacks.
+/// apps/input_product.cpp (the tools that plan motion).
+double motion_eps_c(const relations::RelationSet& relations, const std::string& what);
+
 /// geometry::load_assembly on rank 0; the loaded parts on every rank. apps/input_product.cpp.
 geometry::Assembly load_assembly_on_root(const std::filesystem::path& input, const geometry::LoadOptions& options);
 

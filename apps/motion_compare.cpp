@@ -154,8 +154,7 @@ Subcommand add_compare_command(CLI::App& parent) {
   add_algorithm2_options(*app, o->algorithm);
   add_whole_number(*app, "--trials", o->trials.trials, 1, kMaxTrials, "sequencing trials T^i per planner");
   add_whole_number(*app, "--generations", o->trials.generations, 1, kMaxGenerations, "generations per trial T^g");
-  add_whole_number(*app, "--threads", o->trials.threads, 1, kMaxThreads, "worker threads (default: all cores); results do not depend on it")
-      ->default_str("");
+  add_threads(*app, o->trials.threads);
   app->add_option("-o,--output", o->output, "asmplan.planner_comparison file to write")->required();
   return {app, [o] { return run_compare(*o); }};
 }

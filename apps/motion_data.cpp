@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -77,7 +76,7 @@ void add_algorithm2_options(CLI::App& app, motion::Algorithm2Options& a) {
   app.add_option("--iterations", a.iterations, "expansions per plan, -1 none")->capture_default_str();
   app.add_option("--particles", a.particles, "particles per belief N")->capture_default_str();
   app.add_option("--gamma", a.gamma, "CERRT weight in [0, 1] (default: the task's, SPEC 5.8)");
-  add_whole_number(app, "--seed", a.seed, 0, std::numeric_limits<std::uint64_t>::max(), "random seed");
+  add_seed(app, a.seed, "random seed");
 }
 
 namespace {
@@ -196,8 +195,7 @@ Subcommand add_data_command(CLI::App& parent) {
   app->add_option("--unit", o->unit, "the input's unit when its files do not say: m, cm, mm, in");
   app->add_option("--planner", a.planner, "concerrt | cerrt | rrt | rrtconnect | rrtstar | rrtstarconnect")->capture_default_str();
   add_algorithm2_options(*app, a);
-  add_whole_number(*app, "--threads", o->threads, 1, kMaxThreads, "worker threads (default: all cores); results do not depend on it")
-      ->default_str("");
+  add_threads(*app, o->threads);
   app->add_option("--policies", o->policies, "folder for every plan's asmplan.policy file, PART_WITHMASK.json");
   app->add_option("-o,--output", o->output, "relations.json to write (a copy with the motion section)")->required();
   app->add_option("--checkpoint", o->checkpoint, "file recording finished plans; a run started again with it resumes");

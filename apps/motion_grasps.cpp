@@ -19,7 +19,6 @@
 #include "apps/motion_commands.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
-#include "geometry/units.hpp"
 #include "motion/cell.hpp"
 #include "motion/product_grasps.hpp"
 #include "parallel/jobs.hpp"
@@ -202,9 +201,7 @@ double apply_relations(const relations::RelationSet& relations, const std::strin
     part->label = *label;
     part->is_base = info.base;
   }
-  const auto mm = geometry::millimetres_per_unit(relations.unit);
-  if (!mm) throw InputError("--relations: unknown unit '" + relations.unit + "'");
-  return relations.tolerance * *mm;
+  return motion_eps_c(relations, "--relations");
 }
 
 Subcommand add_grasps_command(CLI::App& parent) {
@@ -216,8 +213,7 @@ Subcommand add_grasps_command(CLI::App& parent) {
   app->add_option("--part", o->parts, "only these parts (repeatable; default: all)");
   app->add_option("--placements", o->placements, "fixture placements N^f (SPEC 5.3)")->capture_default_str();
   app->add_option("--unit", o->unit, "the input's unit when its files do not say: m, cm, mm, in");
-  add_whole_number(*app, "--threads", o->threads, 1, kMaxThreads, "worker threads (default: all cores); results do not depend on it")
-      ->default_str("");
+  add_threads(*app, o->threads);
   app->add_option("--write-cell", o->write_cell, "also write the cell used (the default one, or --cell) as asmplan.cell");
   app->add_option("-o,--output", o->output, "grasps.json to write (asmplan.grasps)")->required();
   return {app, [o] { return run_grasps(*o); }};

@@ -5,17 +5,16 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "apps/cli.hpp"
+#include "apps/inputs.hpp"
 #include "apps/motion_commands.hpp"
 #include "geometry/errors.hpp"
 #include "geometry/load.hpp"
-#include "geometry/units.hpp"
 #include "motion/algorithm2.hpp"
 #include "motion/cell.hpp"
 #include "motion/placements.hpp"
@@ -88,8 +87,7 @@ motion::PlanningProblem task_problem(const PlanOptions& o, const geometry::Assem
   for (std::size_t i = 0; i < present.size(); ++i)
     if (present[i]) with.push_back(static_cast<int>(i));
   const relations::RelationSet relations = relations::analyze(assembly, {});
-  // SPEC 5.4: the motion worlds' eps_c is the relations tolerance, as in asm-plan and asm-motion data.
-  const double eps_c = relations.tolerance * geometry::millimetres_per_unit(relations.unit).value_or(1.0);
+  const double eps_c = motion_eps_c(relations, o.input);
   const motion::AssemblyTaskOptions assembly_options = motion::subassembly_task_options(relations, moving, with, eps_c);
   if (o.task == "assembly") return motion::assembly_task(assembly, moving, present, assembly_options, world);
   const motion::Cell cell = motion::default_cell(assembly);
@@ -160,7 +158,7 @@ Subcommand add_plan_command(CLI::App& parent) {
       "CERRT weight in [0, 1] (default: the task's, SPEC 5.8)");
   app->add_option("--particles", o->particles, "particles per belief N")->capture_default_str();
   app->add_option("--time-limit", o->time_limit, "seconds")->capture_default_str();
-  add_whole_number(*app, "--seed", o->seed, 0, std::numeric_limits<std::uint64_t>::max(), "random seed");
+  add_seed(*app, o->seed, "random seed");
   app->add_option("-o,--output", o->output, "policy.json to write")->required();
   return {app, [o] { return run_plan(*o); }};
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The sequencing trials as the tools run them (asm-sequence, asm-motion compare-planners): the
-// bounds of their numeric options and the progress line.
+// The sequencing trials as the tools run them (asm-sequence, asm-plan, asm-motion
+// compare-planners): the bounds of their numeric options and the progress line.
 #include <cstdint>
 #include <cstdio>
 #include <string>
