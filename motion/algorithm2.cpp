@@ -278,8 +278,10 @@ std::vector<PlannedToolTask> plan_transports(const geometry::Assembly& assembly,
       out.push_back(std::move(skipped));
       continue;
     }
-    std::optional<PlannedToolTask> first_failure;
-    for (const int placement : grasps[g].placements) {
+    PlannedToolTask kept;  // the first solved transport, else the first placement's failure
+    kept.grasp = grasp;
+    for (std::size_t i = 0; i < grasps[g].placements.size() && !kept.solved; ++i) {
+      const int placement = grasps[g].placements[i];
       TaskWorld world;
       PlanningProblem transport = transport_task_to(assembly, cell, plan.part, grasps[g].grasp, present, placement,
                                                     problem.start, tool_task_options(options), world);
@@ -288,14 +290,9 @@ std::vector<PlannedToolTask> plan_transports(const geometry::Assembly& assembly,
                                 placement, transport.gamma, transport.particles, transport.seed};
       PlannedToolTask task = plan_tool_task(transport, grasp, options, header, tool_policy_file(stem, "transport", grasp));
       task.placement = placement;
-      if (task.solved) {
-        first_failure.reset();
-        out.push_back(std::move(task));
-        break;
-      }
-      if (!first_failure) first_failure = std::move(task);
+      if (i == 0 || task.solved) kept = std::move(task);
     }
-    if (first_failure) out.push_back(std::move(*first_failure));
+    out.push_back(std::move(kept));
   }
   return out;
 }
@@ -369,8 +366,8 @@ PlannedSubassembly plan_one(const geometry::Assembly& assembly, const relations:
   PlannedSubassembly first = plan_along(assembly, cell, grasps, job, with, task, options);
   // A part free both ways along its insertion line (a shaft through a hub, a pin) comes from the
   // side its tool reaches: held by the end that stands out above, it cannot come up from below.
-  // Which side that is shows only in the transports, so the other way is planned when they fail.
-  // Removed along the insertion direction is inserted the other way.
+  // Which side that is shows only in the transports, so the other way is planned when they fail
+  // and the part can leave along the insertion direction (so come in against it).
   if (tool_reaches_or_blocked(first) || !free_along(relations, job.part, with, task.insertion)) return first;
   task.insertion = -task.insertion;
   PlannedSubassembly second = plan_along(assembly, cell, grasps, job, with, task, options);
@@ -599,18 +596,16 @@ Eigen::Vector3d removal_direction(const relations::RelationSet& relations, int p
   const relations::Removal& removal = relations.removal[static_cast<std::size_t>(part)];
   if (removal.directions.empty()) return Eigen::Vector3d::UnitZ();
   for (std::size_t d = 0; d < removal.directions.size(); ++d)
-    if (std::all_of(present.begin(), present.end(), [&](int i) { return removal.free(i, d); }))
-      return removal.directions[d];
+    if (removal.free_from(present, d)) return removal.directions[d];
   return removal.directions.front();
 }
 
 bool free_along(const relations::RelationSet& relations, int part, const std::vector<int>& present, const Eigen::Vector3d& removal) {
   if (relations.removal.empty()) return false;
   const relations::Removal& r = relations.removal[static_cast<std::size_t>(part)];
+  const Eigen::Vector3d u = removal.normalized();
   for (std::size_t d = 0; d < r.directions.size(); ++d)
-    if (r.directions[d].dot(removal.normalized()) > 1.0 - 1e-9 &&
-        std::all_of(present.begin(), present.end(), [&](int i) { return r.free(i, d); }))
-      return true;
+    if (r.directions[d].dot(u) > 1.0 - 1e-9 && r.free_from(present, d)) return true;
   return false;
 }
 

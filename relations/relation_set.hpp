@@ -3,9 +3,11 @@
 /// the geometric half and the optimiser). Light: Eigen only, no CGAL, no mesh types.
 /// Indexing everywhere is [i][k] = reference part i, moving part k (SPEC 3.1).
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -91,6 +93,10 @@ struct Removal {
 
   [[nodiscard]] bool free(int reference, std::size_t direction) const {
     return (free_mask[static_cast<std::size_t>(reference)][direction / 64] >> (direction % 64)) & 1U;
+  }
+  /// Whether `direction` is free with respect to every part of `present`.
+  [[nodiscard]] bool free_from(std::span<const int> present, std::size_t direction) const {
+    return std::all_of(present.begin(), present.end(), [&](int i) { return free(i, direction); });
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 #include "relations/relations_io.hpp"
@@ -159,11 +160,9 @@ std::string number_text(double value) {
 std::optional<Eigen::Vector3d> insertion_direction(const relations::RelationSet& rs, const Order& order, std::size_t position) {
   if (position == 0 || rs.removal.empty()) return std::nullopt;
   const relations::Removal& removal = rs.removal[static_cast<std::size_t>(order[position])];
-  for (std::size_t d = 0; d < removal.directions.size(); ++d) {
-    bool free_from_all = true;
-    for (std::size_t q = 0; q < position && free_from_all; ++q) free_from_all = removal.free(order[q], d);
-    if (free_from_all) return -removal.directions[d];
-  }
+  const std::span<const int> earlier(order.data(), position);
+  for (std::size_t d = 0; d < removal.directions.size(); ++d)
+    if (removal.free_from(earlier, d)) return -removal.directions[d];
   return std::nullopt;
 }
 
