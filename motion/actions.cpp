@@ -436,7 +436,8 @@ std::size_t arrivals(const ActionContext& c, const Particle& start, const Isomet
   c.world->contacts(*c.body, end, pairs);
   const Vector3d travel = end.translation() - start.T_WB.translation();
   const Vector3d u = travel.norm() > 1e-9 ? Vector3d(travel.normalized()) : Vector3d::Zero();
-  std::vector<Vector3d> directions;
+  thread_local std::vector<Vector3d> directions;  // per particle per action: no allocation once grown
+  directions.clear();
   for (const ContactPair& pair : pairs) {
     const std::pair<Feature, Feature> key{pair.moving, pair.fixed};
     if (std::binary_search(start.contact.pairs.begin(), start.contact.pairs.end(), key)) continue;

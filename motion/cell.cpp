@@ -100,9 +100,10 @@ const Grasp& drive_pose(const geometry::Assembly& assembly, std::size_t part, co
     return g.T_AG.linear().col(2).isApprox(poses.front().T_AG.linear().col(2));
   });
   if (one_face) return poses.front();
+  const std::vector<ShapePtr> shapes = part_shapes(assembly);
   std::vector<StaticBody> others;
-  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
-    if (i != part) others.push_back({make_shape(assembly.parts[i].name, assembly.parts[i].mesh), Isometry3d::Identity()});
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    if (i != part) others.push_back({shapes[i], Isometry3d::Identity()});
   const CollisionWorld product(std::move(others), default_eps_c(assembly.parts[part]));
   const Screwdriver tool;
   for (const Grasp& g : poses)
