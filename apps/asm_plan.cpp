@@ -57,11 +57,7 @@ int run_plan(PlanRun& o) {
   const bool root = parallel::is_root();  // under mpirun every rank computes, the root reports and writes
   if (root) std::cerr << "asm-plan: relations: " << relations.contacts.size() << " ordered contacts\n";
   const motion::Cell cell = cell_on_root(o.cell, assembly);
-  o.motion.progress = [](std::size_t done, std::size_t total, double seconds) {
-    if (done % std::max<std::size_t>(1, total / 20) != 0 && done != total) return;
-    std::fprintf(stderr, "asm-plan: motion: %zu/%zu plans, %.1f s, about %.0f s left\n", done, total, seconds,
-                 seconds / static_cast<double>(done) * static_cast<double>(total - done));
-  };
+  o.motion.progress = cli::plan_progress_printer("asm-plan: motion: ");
   o.motion.eps_c = motion_eps_c(relations, o.input);
   motion::Algorithm2Result motion = motion::run_algorithm2(assembly, relations, cell, o.motion);
   for (const std::string& warning : motion.warnings)

@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <system_error>
 #include <type_traits>
 
@@ -232,6 +234,17 @@ void write_atomically(const fs::path& path, const std::string& content) {
   set.claim(path, "");
   set.set(path, content);
   set.commit();
+}
+
+std::function<void(std::size_t, std::size_t, double)> plan_progress_printer(const std::string& prefix) {
+  auto last = std::make_shared<std::size_t>(0);
+  return [last, prefix](std::size_t done, std::size_t total, double seconds) {
+    const std::size_t step = 20 * done / total;
+    if (step == *last && done != total) return;
+    *last = step;
+    const double left = seconds / static_cast<double>(done) * static_cast<double>(total - done);
+    std::fprintf(stderr, "%s%zu/%zu plans, %.1f s, about %.0f s left\n", prefix.c_str(), done, total, seconds, left);
+  };
 }
 
 }  // namespace asmplan::cli

@@ -35,6 +35,10 @@ CLI::Option* add_threads(CLI::App& app, std::uint64_t& target);
 /// --seed: any 64-bit value.
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& target, const std::string& description);
 
+/// Progress of a run of motion plans for Algorithm2Options::progress: one stderr line per 5 % of
+/// the plans and the last, `<prefix>40/104 plans, 12.3 s, about 19 s left`.
+std::function<void(std::size_t done, std::size_t total, double seconds)> plan_progress_printer(const std::string& prefix);
+
 /**
  * The files one run writes (issue 12), all or nothing:
  *  - claim() checks each path before the work starts: not a directory, its folder exists and is

@@ -55,8 +55,6 @@ MotionInputs read_motion_inputs(const std::string& input, const std::optional<st
 /// defaults `a` holds; shared by `data` and `compare-planners`.
 void add_algorithm2_options(CLI::App& app, motion::Algorithm2Options& a);
 
-/// One stderr line per 5 % of the plans, `asm-motion: <what>40/104 plans, 12.3 s, about 19 s left`.
-std::function<void(std::size_t, std::size_t, double)> progress_printer(const std::string& what);
 
 /// `asm-motion compare-planners INPUT --relations relations.json ... -o comparison.json`: the
 /// report's Fig. 7 (motion/planner_comparison.hpp), implemented in apps/motion_compare.cpp.

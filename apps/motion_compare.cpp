@@ -107,7 +107,7 @@ int run_compare(const CompareOptions& o) {
     motion::Algorithm2Options options = o.algorithm;
     options.planner = planner;
     options.eps_c = in.eps_c;
-    options.progress = progress_printer(planner + ": ");
+    options.progress = cli::plan_progress_printer("asm-motion: " + planner + ": ");
     motion::Algorithm2Result result = motion::run_algorithm2(in.assembly, in.relations, in.cell, options);
     for (const std::string& warning : result.warnings)
       if (root) std::cerr << "asm-motion: " << planner << ": warning: " << warning << "\n";

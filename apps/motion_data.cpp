@@ -56,17 +56,6 @@ MotionInputs read_motion_inputs(const std::string& input, const std::optional<st
   return {std::move(assembly), std::move(relations), std::move(cell), eps_c};
 }
 
-std::function<void(std::size_t, std::size_t, double)> progress_printer(const std::string& what) {
-  auto last = std::make_shared<std::size_t>(0);
-  return [last, what](std::size_t done, std::size_t total, double seconds) {
-    const std::size_t step = 20 * done / total;
-    if (step == *last && done != total) return;
-    *last = step;
-    const double left = seconds / static_cast<double>(done) * static_cast<double>(total - done);
-    std::fprintf(stderr, "asm-motion: %s%zu/%zu plans, %.1f s, about %.0f s left\n", what.c_str(), done, total, seconds, left);
-  };
-}
-
 void add_algorithm2_options(CLI::App& app, motion::Algorithm2Options& a) {
   app.add_option("--fallback", a.fallback, "planner deciding feasibility when --planner fails (US 1); \"\" none")->capture_default_str();
   app.add_option("--fallback-iterations", a.fallback_iterations, "expansions of the fallback planner, -1 none")->capture_default_str();
@@ -133,7 +122,7 @@ int run_data(const DataOptions& o) {
   const motion::Cell& cell = in.cell;
   motion::Algorithm2Options options = o.algorithm;
   options.eps_c = in.eps_c;
-  options.progress = progress_printer("");
+  options.progress = cli::plan_progress_printer("asm-motion: ");
   options.keep_policies = !o.policies.empty();
   options.input = std::filesystem::path(o.input).filename().string();
 

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -74,6 +75,17 @@ TEST(Cli, WholeNumbersAreDigitsWithinTheirRange) {
   EXPECT_EQ(error_of([] { whole_number("--seed", "-1", 0, 100); }), "--seed must be a whole number in 0..100, not '-1'");
   for (const char* bad : {"1e20", "11", "", " 3", "3 ", "+3", "0x10", "18446744073709551616", "2.0"})
     EXPECT_THAT(error_of([&] { whole_number("--n", bad, 0, 10); }), HasSubstr("--n must be a whole number in 0..10")) << bad;
+}
+
+TEST(Cli, PlanProgressPrintsOneLinePerTwentiethAndTheLast) {
+  // 37 plans (plate_bolts): steps 20 * done / 37 change 20 times, at 2, 4, 6, ..., 35 and 37.
+  const auto progress = plan_progress_printer("tool: ");
+  testing::internal::CaptureStderr();
+  for (std::size_t done = 1; done <= 37; ++done) progress(done, 37, 0.1 * static_cast<double>(done));
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 20);
+  EXPECT_THAT(err, testing::StartsWith("tool: 2/37 plans, 0.2 s, about 4 s left\n"));
+  EXPECT_THAT(err, testing::EndsWith("tool: 37/37 plans, 3.7 s, about 0 s left\n"));
 }
 
 TEST(OutputSet, WritesAllFilesAndLeavesNoTemporary) {
