@@ -321,6 +321,7 @@ PlannedSubassembly plan_along(const geometry::Assembly& assembly, const Cell& ce
   PlannedSubassembly out;
   out.part = job.part;
   out.with = with;
+  out.insertion = task.insertion;
   std::vector<bool> present(assembly.parts.size(), false);
   for (int i : out.with) present[static_cast<std::size_t>(i)] = true;
   TaskWorld world;
@@ -412,6 +413,7 @@ std::string encode_plan(const PlannedSubassembly& p) {
   out.text(p.planner);
   out.f64(p.us);
   out.f64(p.contact_share);
+  for (Eigen::Index i = 0; i < 3; ++i) out.f64(p.insertion[i]);
   out.text(p.policy);
   out.text(p.policy_file);
   encode_tool_tasks(out, p.transports);
@@ -427,6 +429,7 @@ PlannedSubassembly decode_plan(const std::string& bytes) {
   p.planner = in.text();
   p.us = in.f64();
   p.contact_share = in.f64();
+  for (Eigen::Index i = 0; i < 3; ++i) p.insertion[i] = in.f64();
   p.policy = in.text();
   p.policy_file = in.text();
   p.transports = decode_tool_tasks(in);
@@ -545,6 +548,7 @@ relations::MotionData motion_data(std::size_t n, const std::vector<std::vector<i
         c.detail.policy = p->policy_file;
         c.detail.pick_policy = picks[k][g].policy_file;
         c.detail.transport_policy = t.policy_file;
+        c.detail.insertion = p->insertion;
         candidates.push_back(std::move(c));
       }
       const std::optional<double> entry_transport = best_us(usable);

@@ -81,6 +81,7 @@ struct PlannedSubassembly {
   std::string planner;    ///< the planner whose policy this is (Algorithm2Options::fallback when it was used); "" when blocked
   double us = 1.0;        ///< SPEC 5.7 score when solved
   double contact_share = 0.0;  ///< PolicyScore::contact_share when solved (the planner comparison, report Fig. 7)
+  Eigen::Vector3d insertion = Eigen::Vector3d::Zero();  ///< the unit direction the part moved in (product frame)
   std::string policy;     ///< asmplan.policy text (Algorithm2Options::keep_policies), else empty
   std::string policy_file;  ///< its file name (policy_file_name) when `policy` is kept, else empty
   /// Per grasp class of the part: the transport from above the tray to this plan's start at the

@@ -16,7 +16,7 @@ namespace asmplan::parallel {
 
 namespace {
 
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 std::string hex64(std::uint64_t v) {
   char text[17];

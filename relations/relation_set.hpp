@@ -146,6 +146,9 @@ struct MotionData {
     Eigen::Vector4d grasp_quaternion = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);    ///< w, x, y, z
     std::string policy;
     std::string pick_policy, transport_policy;  ///< the picking and transport policy files ("" when none)
+    /// The unit direction the part moves in along its assembly plan (product frame), when known: a
+    /// part free both ways may come in against the relations' first free direction (algorithm2).
+    std::optional<Eigen::Vector3d> insertion;
   };
   /// set_details[k][s] describes set_masks[k][s]; empty when not given.
   std::vector<std::vector<SetDetail>> set_details;

@@ -444,7 +444,7 @@ void read_set_details(const Reader& r, const json& details, MotionData& data) {
     for (std::size_t s = 0; s < details[k].size(); ++s) {
       const std::string sf = index_field(field, s);
       const json& e = details[k][s];
-      r.expect_object(e, sf, {"placement", "tool", "grasp", "policy", "pick_policy", "transport_policy"});
+      r.expect_object(e, sf, {"placement", "tool", "grasp", "policy", "pick_policy", "transport_policy", "insertion"});
       MotionData::SetDetail d;
       d.placement = r.integer_in(r.member(e, sf, "placement"), sf + ".placement", 0, 1 << 20);
       d.tool = r.string(r.member(e, sf, "tool"), sf + ".tool");
@@ -461,6 +461,10 @@ void read_set_details(const Reader& r, const json& details, MotionData& data) {
       if (!policy.is_null()) d.policy = r.string(policy, sf + ".policy");
       for (const auto& [key, file] : {std::pair{"pick_policy", &d.pick_policy}, std::pair{"transport_policy", &d.transport_policy}})
         if (const json* given = r.optional_member(e, key)) *file = r.string(*given, sf + "." + key);
+      if (const json* given = r.optional_member(e, "insertion")) {
+        d.insertion = r.vec3(*given, sf + ".insertion");
+        if (std::abs(d.insertion->norm() - 1.0) > 1e-6) r.fail(sf + ".insertion", "must have unit length");
+      }
       list.push_back(std::move(d));
     }
     data.set_details.push_back(std::move(list));
@@ -615,15 +619,18 @@ json motion_json(const MotionData& m, std::size_t parts) {
     json details = json::array();
     for (const auto& part_details : m.set_details) {
       json list = json::array();
-      for (const auto& d : part_details)
-        list.push_back({{"placement", d.placement},
-                        {"tool", d.tool},
-                        {"grasp", {{"translation", vec3_json(d.grasp_translation)},
-                                   {"quaternion", json::array({d.grasp_quaternion[0], d.grasp_quaternion[1],
-                                                               d.grasp_quaternion[2], d.grasp_quaternion[3]})}}},
-                        {"policy", file_or_null(d.policy)},
-                        {"pick_policy", file_or_null(d.pick_policy)},
-                        {"transport_policy", file_or_null(d.transport_policy)}});
+      for (const auto& d : part_details) {
+        json entry = {{"placement", d.placement},
+                      {"tool", d.tool},
+                      {"grasp", {{"translation", vec3_json(d.grasp_translation)},
+                                 {"quaternion", json::array({d.grasp_quaternion[0], d.grasp_quaternion[1],
+                                                             d.grasp_quaternion[2], d.grasp_quaternion[3]})}}},
+                      {"policy", file_or_null(d.policy)},
+                      {"pick_policy", file_or_null(d.pick_policy)},
+                      {"transport_policy", file_or_null(d.transport_policy)}};
+        if (d.insertion) entry["insertion"] = vec3_json(*d.insertion);
+        list.push_back(std::move(entry));
+      }
       details.push_back(std::move(list));
     }
     out["set_details"] = std::move(details);

@@ -22,7 +22,7 @@ class RelationsFormatError : public InputError {
 inline constexpr const char* kRelationsFormat = "asmplan.relations";
 /// Version 2 (issue 10): the motion section's per-subassembly transport scores, set details'
 /// pick and transport policies and per-part reasons; a version 1 file reads as before.
-inline constexpr int kRelationsVersion = 2;
+inline constexpr int kRelationsVersion = 3;
 inline constexpr int kRelationsOldestVersion = 1;
 
 /// Reads and validates a relations.json. Throws RelationsFormatError.

@@ -1,5 +1,6 @@
 #include "sequencing/plan.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <span>
@@ -73,6 +74,26 @@ json grasp_json(const relations::MotionData::SetDetail& d) {
           {"quaternion", json::array({d.grasp_quaternion[0], d.grasp_quaternion[1], d.grasp_quaternion[2], d.grasp_quaternion[3]})}};
 }
 
+/// The first motion set of the part at `position` feasible with every earlier part (strict eq. 2).
+std::optional<std::size_t> feasible_set(const relations::MotionData& motion, const Order& order, std::size_t position) {
+  const auto& sets = motion.set_masks[static_cast<std::size_t>(order[position])];
+  for (std::size_t s = 0; s < sets.size(); ++s)
+    if (std::all_of(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(position), [&](int q) { return mask_has(sets[s], q); }))
+      return s;
+  return std::nullopt;
+}
+
+/// The way the part at `position` comes in: its motion set's, when the motion section says (a
+/// part free both ways may be planned against the relations' first free direction), else
+/// insertion_direction's.
+std::optional<Eigen::Vector3d> step_insertion(const AssemblyProblem& problem, const Order& order, std::size_t position) {
+  const auto& motion = problem.relations().motion;
+  if (position > 0 && motion && !motion->set_details.empty())
+    if (const auto s = feasible_set(*motion, order, position))
+      if (const auto& way = motion->set_details[static_cast<std::size_t>(order[position])][*s].insertion) return way;
+  return insertion_direction(problem.relations(), order, position);
+}
+
 /// How the part at `position` of `order` is assembled (SPEC 4.1 eq. 2, 5.8): the first of its
 /// motion sets feasible with every earlier part, with its placement, tool, grasp and policy files
 /// (assembly, pick, transport) when the motion section describes its sets; when none is, `set`
@@ -83,25 +104,25 @@ json step_motion_json(const AssemblyProblem& problem, const Order& order, std::s
   const auto& motion = problem.relations().motion;
   if (position == 0 || !motion || motion->set_masks.empty()) return nullptr;
   const auto k = static_cast<std::size_t>(order[position]);
+  if (const auto s = feasible_set(*motion, order, position)) {
+    json out = {{"set", *s}};
+    if (!motion->set_details.empty()) {
+      const auto& d = motion->set_details[k][*s];
+      out["placement"] = d.placement;
+      out["tool"] = d.tool;
+      out["grasp"] = grasp_json(d);
+      out["policy"] = d.policy.empty() ? json(nullptr) : json(d.policy);
+      out["pick_policy"] = d.pick_policy.empty() ? json(nullptr) : json(d.pick_policy);
+      out["transport_policy"] = d.transport_policy.empty() ? json(nullptr) : json(d.transport_policy);
+    }
+    return out;
+  }
   const auto& sets = motion->set_masks[k];
   std::vector<int> best_missing;
   for (std::size_t s = 0; s < sets.size(); ++s) {
     std::vector<int> missing;
     for (std::size_t q = 0; q < position; ++q)
       if (!mask_has(sets[s], order[q])) missing.push_back(order[q]);
-    if (missing.empty()) {
-      json out = {{"set", s}};
-      if (!motion->set_details.empty()) {
-        const auto& d = motion->set_details[k][s];
-        out["placement"] = d.placement;
-        out["tool"] = d.tool;
-        out["grasp"] = grasp_json(d);
-        out["policy"] = d.policy.empty() ? json(nullptr) : json(d.policy);
-        out["pick_policy"] = d.pick_policy.empty() ? json(nullptr) : json(d.pick_policy);
-        out["transport_policy"] = d.transport_policy.empty() ? json(nullptr) : json(d.transport_policy);
-      }
-      return out;
-    }
     if (s == 0 || missing.size() < best_missing.size()) best_missing = std::move(missing);
   }
   if (sets.empty()) best_missing.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(position));
@@ -130,7 +151,7 @@ json plan_steps_json(const AssemblyProblem& problem, const Order& order) {
                  {"label", rs.parts[static_cast<std::size_t>(k)].label},
                  {"touches", std::move(touches)},
                  {"constraint", constraint}};
-    const auto insertion = insertion_direction(rs, order, p);
+    const auto insertion = step_insertion(problem, order, p);
     step["insertion"] = insertion ? json::array({insertion->x(), insertion->y(), insertion->z()}) : json(nullptr);
     json violated = json::array();
     if (p > 0) {

@@ -71,7 +71,7 @@ TEST_F(MotionDataCli, MotionSectionIsReadableAndTheSameOnOneAndTwoThreads) {
     EXPECT_EQ(scores["transport"], 1.0);
   }
   ASSERT_EQ(motion["reasons"].size(), 14U);
-  EXPECT_EQ(doc["version"], 2);
+  EXPECT_EQ(doc["version"], 3);
   // asm-sequence reads it back (the documented format): a plan with three objectives.
   const Result planned = run(tool("asm-sequence"), "one.json --objectives d,e,u --trials 2 --generations 5 -o plan.json");
   ASSERT_EQ(planned.exit_code, 0) << planned.err;

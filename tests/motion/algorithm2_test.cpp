@@ -252,6 +252,12 @@ TEST(Algorithm2, AShaftFreeBothWaysThroughItsHubComesFromTheSideItsGripperHolds)
   ASSERT_TRUE(free_along(relations, 1, {0}, Eigen::Vector3d::UnitZ()));
   const Algorithm2Result r = run_algorithm2(a, relations, default_cell(a), testing::quick_options(2));
   EXPECT_TRUE(testing::placeable(r.motion, 1, {0})) << r.motion.reasons[1];
+  // The sets say the way the shaft came in (down), which plan.json's steps report.
+  ASSERT_FALSE(r.motion.set_details[1].empty());
+  for (const relations::MotionData::SetDetail& d : r.motion.set_details[1]) {
+    ASSERT_TRUE(d.insertion);
+    EXPECT_LT(d.insertion->z(), -0.999);
+  }
 }
 
 TEST(Algorithm2, ANutWithAModelledHelicalThreadIsPlacedWhereItsThreadEngages) {

@@ -87,7 +87,7 @@ TEST(RelationsIo, RoundTripKeepsEverything) {
   const RelationSet rs = full_product();
   const json doc = to_json(rs);
   EXPECT_EQ(doc["format"], "asmplan.relations");
-  EXPECT_EQ(doc["version"], 2);
+  EXPECT_EQ(doc["version"], 3);
   EXPECT_EQ(doc["motions"].size(), 12U);
   const RelationSet back = relations_from_json(doc, "round-trip");
   ASSERT_EQ(back.size(), 5);
@@ -212,8 +212,8 @@ TEST(RelationsIo, BadInputNamesTheField) {
   };
   EXPECT_EQ(with([](json& d) { d["format"] = "asmplan.plan"; }),
             "in.json: format is \"asmplan.plan\", expected \"asmplan.relations\"");
-  EXPECT_EQ(with([](json& d) { d["version"] = 3; }), "in.json: version is 3, this reader understands versions 1 to 2");
-  EXPECT_EQ(with([](json& d) { d["version"] = 0; }), "in.json: version is 0, this reader understands versions 1 to 2");
+  EXPECT_EQ(with([](json& d) { d["version"] = 4; }), "in.json: version is 4, this reader understands versions 1 to 3");
+  EXPECT_EQ(with([](json& d) { d["version"] = 0; }), "in.json: version is 0, this reader understands versions 1 to 3");
   EXPECT_EQ(with([](json& d) { d.erase("matrices"); }), "in.json: matrices is missing");
   EXPECT_EQ(with([](json& d) { d["matrices"].erase("free"); }), "in.json: matrices.free is missing");
   EXPECT_EQ(with([](json& d) { d["matrices"]["doc"].erase(2); }),
@@ -277,6 +277,21 @@ TEST(RelationsIo, BadOptionalSectionsNameTheField) {
             "in.json: motion.uncertainty[4].assembly[0].transport must not be negative, got -2");
   EXPECT_EQ(with([](json& d) { d["motion"]["reasons"].erase(0); }),
             "in.json: motion.reasons has 4 entries, expected 5 (one entry per part)");
+}
+
+TEST(RelationsIo, SetDetailsKeepTheWayAPartCameIn) {
+  RelationSet rs = full_product();
+  for (const auto& sets : rs.motion->set_masks)
+    rs.motion->set_details.emplace_back(sets.size(), MotionData::SetDetail{0, "gripper", {}, {1, 0, 0, 0}, "", "", "", {}});
+  rs.motion->set_details[1][0].insertion = Eigen::Vector3d(0.0, 0.6, -0.8);
+  const json doc = to_json(rs);
+  const RelationSet back = relations_from_json(doc, "details");
+  EXPECT_EQ(back.motion->set_details[1][0].insertion, std::optional<Eigen::Vector3d>(Eigen::Vector3d(0.0, 0.6, -0.8)));
+  EXPECT_FALSE(back.motion->set_details[0][0].insertion);
+  EXPECT_FALSE(doc["motion"]["set_details"][0][0].contains("insertion"));
+  json bad = doc;
+  bad["motion"]["set_details"][1][0]["insertion"] = json::array({0, 0, 2});
+  EXPECT_EQ(error_of(bad), "in.json: motion.set_details[1][0].insertion must have unit length");
 }
 
 TEST(RelationsIo, AVersionOneMotionSectionReadsAsBefore) {

@@ -202,5 +202,25 @@ TEST(Plan, StepsNameInsertionDirectionAndTouchedParts) {
   EXPECT_EQ(csv.rfind("order,difficulty,efficiency\nbase ", 0), 0U) << csv;
 }
 
+TEST(Plan, AStepComesInTheWayItsMotionSetWasPlanned) {
+  // Part 1 (b) is removable along +z only, so the relations say "inserted along -z"; a motion set
+  // planned from the other side (a part free both ways, Algorithm 2) records +z, and the step says so.
+  auto rs = small_product();
+  const auto n = static_cast<Eigen::Index>(rs.parts.size());
+  relations::MotionData motion;
+  motion.feasible = relations::IntMatrix::Ones(n, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    motion.set_masks.push_back({relations::PartMask{(std::uint64_t{1} << n) - 1}});
+    motion.set_details.push_back({relations::MotionData::SetDetail{}});
+  }
+  motion.set_details[1][0].insertion = Eigen::Vector3d::UnitZ();
+  rs.motion = motion;
+  const AssemblyProblem problem(rs, {});
+  const nlohmann::json steps = plan_steps_json(problem, Order{0, 2, 1, 3, 4});
+  EXPECT_EQ(steps[2]["insertion"], nlohmann::json::array({0.0, 0.0, 1.0}));
+  EXPECT_EQ(steps[1]["insertion"], nlohmann::json::array({0.0, 0.0, -1.0}));  // no recorded way: the relations'
+  EXPECT_EQ(steps[2]["motion"]["set"], 0);
+}
+
 }  // namespace
 }  // namespace asmplan::sequencing
