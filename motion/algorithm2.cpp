@@ -459,6 +459,19 @@ double expected_cost(const geometry::Assembly& assembly, const std::vector<int>&
   return sum;
 }
 
+/// The subsets of part k's context an order can present: every order starts with the base
+/// (SPEC 4.3), so the base itself goes in alone and any other part finds the base in place
+/// whenever it is in the part's context; a subset without it would be planned for no order.
+std::vector<std::uint64_t> reachable_subsets(int k, int base, const std::vector<int>& context) {
+  if (k == base) return {0};
+  const auto at = std::find(context.begin(), context.end(), base);
+  const std::uint64_t needed = at == context.end() ? 0 : std::uint64_t{1} << (at - context.begin());
+  std::vector<std::uint64_t> out;
+  for (std::uint64_t s = 0; s < (std::uint64_t{1} << context.size()); ++s)
+    if ((s & needed) == needed) out.push_back(s);
+  return out;
+}
+
 /// Every part's context and the jobs over them: the (part, subset) plans in (part, subset) order,
 /// then one picking job per part.
 std::vector<Job> context_jobs(const geometry::Assembly& assembly, const relations::RelationSet& relations,
@@ -470,8 +483,8 @@ std::vector<Job> context_jobs(const geometry::Assembly& assembly, const relation
     if (cut)
       result.warnings.push_back("part '" + assembly.parts[static_cast<std::size_t>(k)].name + "': context cut to the " +
                                 std::to_string(options.max_context) + " nearest parts (--max-context)");
-    const std::uint64_t subsets = std::uint64_t{1} << result.contexts.back().size();
-    for (std::uint64_t s = 0; s < subsets; ++s) jobs.push_back({k, s, false});
+    for (std::uint64_t s : reachable_subsets(k, static_cast<int>(assembly.base_index()), result.contexts.back()))
+      jobs.push_back({k, s, false});
   }
   for (int k = 0; k < static_cast<int>(assembly.parts.size()); ++k) jobs.push_back({k, 0, true});
   return jobs;

@@ -131,9 +131,10 @@ class MotionCheckpoint : public CheckpointKill {
 
 TEST_F(MotionCheckpoint, KilledThreeTimesThenResumedWritesTheUninterruptedMotionSection) {
   ASSERT_EQ(run(options("reference.json")).exit_code, 0);
-  // 42 jobs: 28 plans (14 parts, each alone and with its one context part, each with its
-  // transports), then one picking job per part.
-  expect_kills_change_nothing(options("motion.json"), {"motion.json"}, {"reference.json"}, 42, 150);
+  // 28 jobs: 14 plans, then one picking job per part. Each part's one context part is the base
+  // P1 (the base's own context is another part), which every order places first, so each part is
+  // planned with it present only (the base alone), each plan with its transports.
+  expect_kills_change_nothing(options("motion.json"), {"motion.json"}, {"reference.json"}, 28, 150);
 }
 
 }  // namespace

@@ -76,14 +76,15 @@ TEST_F(StepCli, PlateBoltsNutsAreAssembledOntoTheirBolts) {
     for (const auto& entry : relations["motion"]["uncertainty"][static_cast<std::size_t>(nut)]["assembly"]) with.insert(entry["with"]);
     return with;
   };
-  EXPECT_EQ(solved_with(2), (std::set<std::string>{"00", "01", "02", "03"}));
-  EXPECT_EQ(solved_with(4), (std::set<std::string>{"00", "01", "08", "09"}));
-  // The same rule for a bolt driven through the plate into a nut already there: every subset of
-  // {plate, its nut} is solved.
+  // Only subsets holding the plate, the base, are planned (every order starts with it).
+  EXPECT_EQ(solved_with(2), (std::set<std::string>{"01", "03"}));
+  EXPECT_EQ(solved_with(4), (std::set<std::string>{"01", "09"}));
+  // The same rule for a bolt driven through the plate into a nut already there: both subsets of
+  // {plate, its nut} holding the plate are solved.
   for (const int bolt : {1, 3}) {
     std::set<std::string> with;
     for (const auto& entry : relations["motion"]["uncertainty"][static_cast<std::size_t>(bolt)]["assembly"]) with.insert(entry["with"]);
-    EXPECT_EQ(with.size(), 4U) << bolt;
+    EXPECT_EQ(with.size(), 2U) << bolt;
   }
   // The nuts hang under the plate, so each is driven from its lower face (a socket over the bolt's
   // end): never at placement 0, where the plate lies on the fixture as modelled and that face

@@ -63,21 +63,22 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
   EXPECT_EQ(r.contexts[P], (std::vector<int>{B, C}));
   EXPECT_EQ(r.contexts[C], (std::vector<int>{}));
   EXPECT_EQ(r.contexts[B], (std::vector<int>{P}));
-  EXPECT_EQ(r.plans.size(), 2u + 4u + 1u);
+  // Every order starts with the base B, so B goes in alone and P only into subsets holding B:
+  // 1 + 2 + 1 plans, none of P into {} or {C}.
+  EXPECT_EQ(r.plans.size(), 1u + 2u + 1u);
+  EXPECT_THROW(plan_of(r, P, {C}), std::logic_error);
+  EXPECT_THROW(plan_of(r, B, {P}), std::logic_error);
   EXPECT_TRUE(plan_of(r, P, {B}).solved);
-  EXPECT_TRUE(plan_of(r, P, {C}).solved);       // no pocket: P starts 5 mm up, below C
   EXPECT_FALSE(plan_of(r, P, {B, C}).solved);   // the start pose (P 23.5 mm up) is inside the cap
   EXPECT_TRUE(plan_of(r, C, {}).solved);
 
   EXPECT_TRUE(testing::placeable(r.motion, P, {B}));
   EXPECT_FALSE(testing::placeable(r.motion, P, {B, C}));  // X^mf (strict eq. 2) forbids B, C, P
   EXPECT_TRUE(testing::placeable(r.motion, C, {B, P}));
-  // P into {C} alone is solved, but every grasp of P that also fits its tray hits the cap at the
-  // assembled pose (SPEC 5.2: the tray check drops the rest), so its transport into {C} is not
-  // planned and not even pairwise may C precede P.
+  // Every grasp of P that also fits its tray hits the cap at the assembled pose (SPEC 5.2: the
+  // tray check drops the rest), so not even pairwise may C precede P.
   ASSERT_FALSE(r.grasps[P].empty());
   for (const GraspClass& g : r.grasps[P]) EXPECT_TRUE(g.blockers[0] >> C & 1U);
-  EXPECT_EQ(plan_of(r, P, {C}).transports.front().why, "transport: a present part blocks the grasp (C)");
   EXPECT_EQ(r.motion.feasible(C, P), 0);
   EXPECT_EQ(r.motion.feasible(B, P), 1);
   // Picking and transport (SPEC 5.8) planned per grasp class: RRT-Connect solves them in the
@@ -103,15 +104,12 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
   // RRT-family plans score 1 (SPEC 5.7) in every task; P into {B} has a transport score.
   EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].pick, 1.0);
   EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].transport, 1.0);
-  EXPECT_EQ(r.motion.uncertainty[P].assembly[1].transport, std::optional<double>(1.0));
-  EXPECT_FALSE(r.motion.uncertainty[P].assembly[2].transport);  // into {C}: no transport solved
   // Uncertainty entries: one per solved plan in subset order, RRT-family plans score US = 1
-  // (SPEC 5.7). P: {}, {B}, {C}; {B, C} failed.
-  ASSERT_EQ(r.motion.uncertainty[P].assembly.size(), 3u);
-  EXPECT_EQ(r.motion.uncertainty[P].assembly[0].with, (relations::PartMask{0u}));
-  EXPECT_EQ(r.motion.uncertainty[P].assembly[1].with, (relations::PartMask{1u << B}));
-  EXPECT_EQ(r.motion.uncertainty[P].assembly[2].with, (relations::PartMask{1u << C}));
-  EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].assembly[1].score, 1.0);
+  // (SPEC 5.7). P: {B}; {B, C} failed.
+  ASSERT_EQ(r.motion.uncertainty[P].assembly.size(), 1u);
+  EXPECT_EQ(r.motion.uncertainty[P].assembly[0].transport, std::optional<double>(1.0));
+  EXPECT_EQ(r.motion.uncertainty[P].assembly[0].with, (relations::PartMask{1u << B}));
+  EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].assembly[0].score, 1.0);
 }
 
 TEST(Algorithm2, ThePlanSaysWhichMotionSetEachStepUsesAndWhatBlocksOne) {
