@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -37,21 +38,82 @@ std::uint64_t fnv1a(const std::string& text) {
   return h;
 }
 
+/// A contact sample: surface point p, outward normal n and the unit direction `reference`
+/// perpendicular to n where the approach rotations about n start.
 struct Sample {
-  Vector3d p, n;
+  Vector3d p, n, reference;
 };
 
-/// Area-weighted surface points at least `spacing` apart: uniform points on triangles picked by
-/// area, kept when no kept point lies within spacing (a hash grid of cell `spacing`).
-std::vector<Sample> surface_samples(const geometry::Mesh& mesh, double spacing, int trials, std::mt19937_64& rng) {
+/// The unit direction perpendicular to `n` of the part frame's axis most perpendicular to it
+/// (the first of x, y, z on a tie): approach rotations start there, so the candidates' approaches
+/// are the same for any tessellation, and they include the frame's axes (the vertical a part in
+/// its tray is picked along) whenever n is perpendicular to one. A near tie between two axes
+/// perpendicular to each other swaps a reference for one 90 degrees away, which a rotation count
+/// divisible by 4 maps onto the same approaches.
+Vector3d canonical_perpendicular(const Vector3d& n) {
+  int best = 0;
+  for (int axis = 1; axis < 3; ++axis)
+    if (std::abs(n[axis]) < std::abs(n[best]) - 1e-9) best = axis;
+  const Vector3d e = Vector3d::Unit(best);
+  return (e - e.dot(n) * n).normalized();
+}
+
+/// Samples on the part's plain cylinders (relations::analyse_surface), placed on the cylinder
+/// itself, not on its facets (issue 10: a rod exported as B-spline or extrusion is tessellated
+/// with facets at other angles than the analytic one, and a grasp on a facet's normal tilts the
+/// approach by up to half a facet angle): rings every `spacing` along the axis from its middle,
+/// each with meridians at angles a multiple of 4 and at most `spacing` apart on the surface, from
+/// canonical_perpendicular(axis); the normal is the exact radial direction, the point the mesh
+/// point on that ray (within 5 % of the radius of the circle), kept when it lies on a triangle of
+/// the same cylinder (a partial arc covers only some meridians). Threaded cylinders are left to
+/// the facet samples (their radius is the pitch radius, not the surface).
+std::vector<Sample> cylinder_samples(const relations::MeshSurface& surface, const RayScene& scene, double spacing,
+                                     double offset) {
+  std::vector<Sample> out;
+  for (std::size_t c = 0; c < surface.cylinders.size(); ++c) {
+    const relations::CylinderSurface& cylinder = surface.cylinders[c];
+    if (cylinder.lead != 0.0 || !(cylinder.radius > 0.0)) continue;
+    const Vector3d axis = cylinder.axis.normalized();
+    const Vector3d e1 = canonical_perpendicular(axis), e2 = axis.cross(e1);
+    const int meridians = 4 * static_cast<int>(std::ceil(2.0 * std::numbers::pi * cylinder.radius / (4.0 * spacing)));
+    const double middle = 0.5 * (cylinder.axis_min + cylinder.axis_max), half = 0.5 * (cylinder.axis_max - cylinder.axis_min);
+    const int rings = static_cast<int>(std::floor(half / spacing));
+    const double margin = 0.05 * cylinder.radius + offset;
+    for (int i = -rings; i <= rings; ++i)
+      for (int m = 0; m < meridians; ++m) {
+        const double phi = 2.0 * std::numbers::pi * m / meridians;
+        const Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
+        const Vector3d n = cylinder.convex ? radial : Vector3d(-radial);
+        const Vector3d on_circle = cylinder.axis_point + (middle + i * spacing) * axis + cylinder.radius * radial;
+        const Ray ray{on_circle + margin * n, -n, 0.0, 2.0 * margin};
+        const RayHit hit = scene.closest_hit(ray);
+        if (!hit.hit || surface.cylinder_of[static_cast<std::size_t>(hit.triangle)] != static_cast<int>(c)) continue;
+        out.push_back({ray.origin + hit.t * ray.direction, n, axis});
+      }
+  }
+  return out;
+}
+
+/// Whether a triangle's samples come from cylinder_samples.
+bool on_sampled_cylinder(const relations::MeshSurface& surface, std::size_t triangle) {
+  const int c = surface.cylinder_of[triangle];
+  return c >= 0 && surface.cylinders[static_cast<std::size_t>(c)].lead == 0.0;
+}
+
+/// Area-weighted surface points at least `spacing` apart on the triangles not on a sampled
+/// cylinder: uniform points on triangles picked by area, kept when no kept point lies within
+/// spacing (a hash grid of cell `spacing`); the facet's normal, the reference canonical.
+std::vector<Sample> surface_samples(const geometry::Mesh& mesh, const relations::MeshSurface& surface, double spacing,
+                                    int trials, std::mt19937_64& rng) {
   std::vector<double> cumulative;
   std::vector<Vector3d> normals;
   double total = 0.0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Vector3d scaled = geometry::triangle_normal_scaled(mesh, t);
-    total += 0.5 * scaled.norm();
+    const bool sampled = !on_sampled_cylinder(surface, t) && scaled.norm() > 0.0;
+    total += sampled ? 0.5 * scaled.norm() : 0.0;
     cumulative.push_back(total);
-    normals.push_back(scaled.norm() > 0.0 ? Vector3d(scaled.normalized()) : Vector3d::Zero());
+    normals.push_back(sampled ? Vector3d(scaled.normalized()) : Vector3d::Zero());
   }
   std::vector<Sample> kept;
   if (!(total > 0.0)) return kept;
@@ -85,7 +147,7 @@ std::vector<Sample> surface_samples(const geometry::Mesh& mesh, double spacing, 
         }
     if (!free) continue;
     grid[key(c)].push_back(static_cast<int>(kept.size()));
-    kept.push_back({p, normals[t]});
+    kept.push_back({p, normals[t], canonical_perpendicular(normals[t])});
   }
   return kept;
 }
@@ -178,6 +240,20 @@ double distance_to_line(const Vector3d& p, const Vector3d& on_line, const Vector
   return (p - on_line).cross(unit).norm();
 }
 
+/// The candidates' order (SPEC 5.2's quality): com_distance, then the larger pad_area, then the
+/// pose, each in steps far below the sample spacing and above a tessellation's numeric noise
+/// (0.01 mm, 0.001 of a unit axis): the order, and with it the grasp a class keeps, does not
+/// follow the order in which the samples were generated (the cylinders' order in the surface
+/// analysis, the sign of their axes), so equal grasps rank the same on any tessellation.
+std::array<long long, 11> quality_key(const Grasp& g) {
+  const auto step = [](double value, double unit) { return std::llround(value / unit); };
+  const Vector3d& origin = g.T_AG.translation();
+  const auto z = g.T_AG.linear().col(2), y = g.T_AG.linear().col(1);
+  return {step(g.com_distance, 0.01), -step(g.pad_area, 0.01), step(origin.x(), 0.01), step(origin.y(), 0.01),
+          step(origin.z(), 0.01),     step(z.x(), 1e-3),       step(z.y(), 1e-3),       step(z.z(), 1e-3),
+          step(y.x(), 1e-3),          step(y.y(), 1e-3),       step(y.z(), 1e-3)};
+}
+
 }  // namespace
 
 const char* to_string(Tool tool) { return tool == Tool::gripper ? "gripper" : "screwdriver"; }
@@ -192,11 +268,13 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
   double area = 0.0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) area += 0.5 * geometry::triangle_normal_scaled(mesh, t).norm();
   const double spacing = std::max(options.min_spacing, std::sqrt(area / std::max(1, options.target_samples)));
-  std::mt19937_64 rng(options.seed ^ fnv1a(part.name));
-  const std::vector<Sample> samples = surface_samples(mesh, spacing, kTrialsPerSample * options.target_samples, rng);
-
   const RayScene scene(mesh);
   const double offset = 1e-4 * diagonal + 16.0 * scene.accuracy(part.bbox.center());
+  const relations::MeshSurface surface = relations::analyse_surface(mesh);
+  std::mt19937_64 rng(options.seed ^ fnv1a(part.name));
+  std::vector<Sample> samples = cylinder_samples(surface, scene, spacing, offset);
+  for (Sample& s : surface_samples(mesh, surface, spacing, kTrialsPerSample * options.target_samples, rng))
+    samples.push_back(std::move(s));
   const double stroke = gripper.spec().stroke;
   const double cone = 1.0 / std::sqrt(1.0 + options.friction * options.friction);  // cos(atan(mu))
   const double half_width = 0.5 * gripper.spec().finger_width, half_length = 0.5 * gripper.spec().pad_length;
@@ -216,7 +294,8 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
     if (width < options.min_width || width > stroke) continue;
     if (exit.normal.dot(-s.n) < cone) continue;  // outside the friction cone
     const Vector3d q = s.p - width * s.n;
-    const Vector3d u = s.n.unitOrthogonal(), v = s.n.cross(u);
+    const Vector3d& u = s.reference;
+    const Vector3d v = s.n.cross(u);
     const Vector3d middle = 0.5 * (s.p + q);
     // Per approach the listed depths and the fingertip one; the rasters reach the deepest pad.
     double reach_of_pads = deepest;
@@ -252,9 +331,7 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
       }
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const Grasp& a, const Grasp& b) {
-    return a.com_distance != b.com_distance ? a.com_distance < b.com_distance : a.pad_area > b.pad_area;
-  });
+  std::stable_sort(out.begin(), out.end(), [](const Grasp& a, const Grasp& b) { return quality_key(a) < quality_key(b); });
   return out;
 }
 
