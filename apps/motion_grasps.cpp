@@ -65,6 +65,7 @@ json feasibility_json(const Feasibility& f) {
   if (!f.feasible()) out["reason"] = f.reason();
   if (!f.obstacles.empty()) out["obstacles"] = f.obstacles;
   if (f.hits_part) out["hits_part"] = true;
+  if (!f.approach_obstacles.empty()) out["approach_obstacles"] = f.approach_obstacles;
   if (f.reach)
     out["ik"] = {{"reached", f.reach->reachable()},
                  {"position_error_mm", f.reach->position_error_mm},

@@ -58,17 +58,32 @@ Vector3d canonical_perpendicular(const Vector3d& n) {
   return (e - e.dot(n) * n).normalized();
 }
 
+/// The positions along a cylinder's axis (from axis_point) of cylinder_samples' rings: every
+/// `spacing` from the middle while at least half a spacing inside the ends, and one ring `inset`
+/// inside each end when that lies half a spacing or more from the middle: a part is often held as
+/// near an end as the pads allow (a shaft whose rest a hub hides), a band no spacing can be relied
+/// on to hit.
+std::vector<double> ring_positions(const relations::CylinderSurface& cylinder, double spacing, double inset) {
+  const double middle = 0.5 * (cylinder.axis_min + cylinder.axis_max), half = 0.5 * (cylinder.axis_max - cylinder.axis_min);
+  const int inner = half > 0.5 * spacing ? static_cast<int>(std::floor((half - 0.5 * spacing) / spacing)) : 0;
+  std::vector<double> out;
+  if (half - inset >= 0.5 * spacing) out.push_back(middle - (half - inset));
+  for (int i = -inner; i <= inner; ++i) out.push_back(middle + i * spacing);
+  if (half - inset >= 0.5 * spacing) out.push_back(middle + (half - inset));
+  return out;
+}
+
 /// Samples on the part's plain cylinders (relations::analyse_surface), placed on the cylinder
 /// itself, not on its facets (issue 10: a rod exported as B-spline or extrusion is tessellated
 /// with facets at other angles than the analytic one, and a grasp on a facet's normal tilts the
-/// approach by up to half a facet angle): rings every `spacing` along the axis from its middle,
-/// each with meridians at angles a multiple of 4 and at most `spacing` apart on the surface, from
-/// canonical_perpendicular(axis); the normal is the exact radial direction, the point the mesh
-/// point on that ray (within 5 % of the radius of the circle), kept when it lies on a triangle of
-/// the same cylinder (a partial arc covers only some meridians). Threaded cylinders are left to
-/// the facet samples (their radius is the pitch radius, not the surface).
+/// approach by up to half a facet angle): rings at ring_positions, each with meridians at angles
+/// a multiple of 4 and at most `spacing` apart on the surface, from canonical_perpendicular(axis);
+/// the normal is the exact radial direction, the point the mesh point on that ray (within 5 % of
+/// the radius of the circle), kept when it lies on a triangle of the same cylinder (a partial arc
+/// covers only some meridians). Threaded cylinders are left to the facet samples (their radius is
+/// the pitch radius, not the surface).
 std::vector<Sample> cylinder_samples(const relations::MeshSurface& surface, const RayScene& scene, double spacing,
-                                     double offset) {
+                                     double inset, double offset) {
   std::vector<Sample> out;
   for (std::size_t c = 0; c < surface.cylinders.size(); ++c) {
     const relations::CylinderSurface& cylinder = surface.cylinders[c];
@@ -76,15 +91,13 @@ std::vector<Sample> cylinder_samples(const relations::MeshSurface& surface, cons
     const Vector3d axis = cylinder.axis.normalized();
     const Vector3d e1 = canonical_perpendicular(axis), e2 = axis.cross(e1);
     const int meridians = 4 * static_cast<int>(std::ceil(2.0 * std::numbers::pi * cylinder.radius / (4.0 * spacing)));
-    const double middle = 0.5 * (cylinder.axis_min + cylinder.axis_max), half = 0.5 * (cylinder.axis_max - cylinder.axis_min);
-    const int rings = static_cast<int>(std::floor(half / spacing));
     const double margin = 0.05 * cylinder.radius + offset;
-    for (int i = -rings; i <= rings; ++i)
+    for (const double s : ring_positions(cylinder, spacing, inset))
       for (int m = 0; m < meridians; ++m) {
         const double phi = 2.0 * std::numbers::pi * m / meridians;
         const Vector3d radial = std::cos(phi) * e1 + std::sin(phi) * e2;
         const Vector3d n = cylinder.convex ? radial : Vector3d(-radial);
-        const Vector3d on_circle = cylinder.axis_point + (middle + i * spacing) * axis + cylinder.radius * radial;
+        const Vector3d on_circle = cylinder.axis_point + s * axis + cylinder.radius * radial;
         const Ray ray{on_circle + margin * n, -n, 0.0, 2.0 * margin};
         const RayHit hit = scene.closest_hit(ray);
         if (!hit.hit || surface.cylinder_of[static_cast<std::size_t>(hit.triangle)] != static_cast<int>(c)) continue;
@@ -272,7 +285,7 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
   const double offset = 1e-4 * diagonal + 16.0 * scene.accuracy(part.bbox.center());
   const relations::MeshSurface surface = relations::analyse_surface(mesh);
   std::mt19937_64 rng(options.seed ^ fnv1a(part.name));
-  std::vector<Sample> samples = cylinder_samples(surface, scene, spacing, offset);
+  std::vector<Sample> samples = cylinder_samples(surface, scene, spacing, options.cylinder_end_inset, offset);
   for (Sample& s : surface_samples(mesh, surface, spacing, kTrialsPerSample * options.target_samples, rng))
     samples.push_back(std::move(s));
   const double stroke = gripper.spec().stroke;
@@ -416,12 +429,14 @@ std::string Feasibility::unreachable_reason() const {
 std::string Feasibility::reason() const {
   std::string out;
   const auto add = [&out](const std::string& text) { out += (out.empty() ? "" : "; ") + text; };
-  if (!obstacles.empty()) {
+  const auto joined = [](const std::vector<std::string>& names) {
     std::string list;
-    for (const std::string& o : obstacles) list += (list.empty() ? "" : ", ") + o;
-    add("hits " + list);
-  }
+    for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+    return list;
+  };
+  if (!obstacles.empty()) add("hits " + joined(obstacles));
   if (hits_part) add("hits the part");
+  if (!approach_obstacles.empty()) add("its approach start hits " + joined(approach_obstacles));
   if (unreachable) add(unreachable_reason());
   return out;
 }
@@ -430,28 +445,35 @@ Feasibility check_grasp(const Grasp& grasp, const GraspContext& context, const G
                         const Screwdriver& screwdriver, const GraspOptions& options, const ReachCheck& reach) {
   Feasibility result;
   const Isometry3d T_WG = context.T_WA() * grasp.T_AG;
-  const auto check = [&](const MovingBody& tool) {
-    for (const CollisionPair& hit : context.scene->collisions(tool, T_WG)) {
-      if (hit.body == context.part) {
+  // Names the bodies `tool` at `T` penetrates into `names` (sorted, each once); the grasped part
+  // sets hits_part when `part_is_obstacle` is false.
+  const auto check = [&](const MovingBody& tool, const Isometry3d& T, std::vector<std::string>& names, bool part_is_obstacle) {
+    for (const CollisionPair& hit : context.scene->collisions(tool, T)) {
+      if (hit.body == context.part && !part_is_obstacle) {
         result.hits_part = true;
         continue;
       }
       const std::string& name = context.scene->bodies()[static_cast<std::size_t>(hit.body)].shape->name();
-      if (std::find(result.obstacles.begin(), result.obstacles.end(), name) == result.obstacles.end())
-        result.obstacles.push_back(name);
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
     }
+    std::sort(names.begin(), names.end());
   };
-  if (grasp.tool == Tool::gripper) {
-    // Open and closed on the part: with the clearance within a finger's thickness the two
-    // positions of each finger cover its closing sweep. The closed check only runs when the open
-    // gripper is free (most candidates fail open already; the verdict is the same).
-    check(gripper.body(std::min(gripper.spec().stroke, grasp.width + 2.0 * options.open_clearance)));
-    if (result.obstacles.empty() && !result.hits_part) check(gripper.body(grasp.width));
-  } else {
-    check(screwdriver.body(grasp.socket_radius));
+  const bool gripper_tool = grasp.tool == Tool::gripper;
+  const MovingBody open =
+      gripper_tool ? gripper.body(std::min(gripper.spec().stroke, grasp.width + 2.0 * options.open_clearance))
+                   : screwdriver.body(grasp.socket_radius);
+  const auto free = [&result] { return result.obstacles.empty() && !result.hits_part; };
+  // Open and closed on the part: with the clearance within a finger's thickness the two
+  // positions of each finger cover its closing sweep. The closed check only runs when the open
+  // gripper is free (most candidates fail open already; the verdict is the same).
+  check(open, T_WG, result.obstacles, false);
+  if (gripper_tool && free()) check(gripper.body(grasp.width), T_WG, result.obstacles, false);
+  if (free() && context.approach > 0.0) {
+    Isometry3d start = T_WG;
+    start.translation() -= context.approach * T_WG.linear().col(2);
+    check(open, start, result.approach_obstacles, true);
   }
-  std::sort(result.obstacles.begin(), result.obstacles.end());
-  if (result.obstacles.empty() && !result.hits_part && reach) {
+  if (free() && result.approach_obstacles.empty() && reach) {
     result.reach = reach(T_WG, grasp.tool);
     result.unreachable = !result.reach->reachable();
   }

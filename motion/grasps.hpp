@@ -30,6 +30,10 @@ struct GraspOptions {
   /// Samples aimed at per part: the spacing grows past min_spacing to sqrt(area / target) on
   /// large parts, so every part gets about as many contact axes.
   int target_samples = 192;
+  /// mm: the contact rings nearest a cylinder's ends lie this far inside them (grasps held as near
+  /// an end as the pads allow, motion/grasps.cpp ring_positions): off the rim's edge, and the
+  /// contact axis stays on the cylinder under SPEC 5.5's 1 mm (2 sigma) initial position error.
+  double cylinder_end_inset = 1.0;
   double friction = 0.5;  ///< mu (SPEC 5.2): the far normal within atan(mu) of the contact axis
   int rotations = 16;     ///< of the approach direction about the contact axis (SPEC 5.2)
   /// Where along the pads the contact axis lies: 0 at the pads' centre (the TCP), > 0 that many mm
@@ -73,18 +77,26 @@ struct Grasp {
 };
 
 /**
- * Antipodal candidates of the gripper on `part` (SPEC 5.2, Wan/Harada style): area-weighted
- * surface samples at least min_spacing apart (dart throwing, seeded); for each sample p with
- * outward normal n and no material of the part beyond it along n, the line along -n through the
+ * Antipodal candidates of the gripper on `part` (SPEC 5.2, Wan/Harada style). Surface samples
+ * the same for any tessellation of the same surface (issue 10): on each plain cylinder of
+ * relations::analyse_surface, rings every `spacing` along its axis (and cylinder_end_inset inside
+ * each end) times meridians at most `spacing` apart, their number a multiple of 4, from the part
+ * frame's axis most perpendicular to the cylinder's, with the exact radial normal; elsewhere
+ * area-weighted points at least `spacing` apart (dart throwing, seeded) with their facet's
+ * normal; spacing = max(min_spacing, sqrt(area / target_samples)). For each sample p with outward
+ * normal n and no material of the part beyond it along n, the line along -n through the
  * part to its last exit q (the fingers close from outside on both); a candidate when q's normal
  * is within the friction cone of -n, min_width <= |pq| <= stroke, and then for each of
- * `rotations` approach directions z perpendicular to n and each depth (`depths`, then the
+ * `rotations` approach directions z perpendicular to n (from the cylinder's axis, else from the
+ * part frame's axis most perpendicular to n: the frame's axes are among them whenever
+ * perpendicular to n) and each depth (`depths`, then the
  * fingertip depth when every listed one leaves the pads' ends less than tip_clearance short of
  * the part's farthest point along z and the pads still reach min_tip_overlap past pq) the pads lie on the faces:
  * nothing of the part rises more than pad_tolerance above either pad's plane under the pad, and
  * each pad touches at least min_pad_area (raster of pad_grid). T_AG: y = n (the +y pad on p), z
  * the approach, origin on pq's midpoint moved back by the depth along z. Sorted by com_distance,
- * then larger pad_area first, then generation order. Deterministic.
+ * then larger pad_area first, then the pose (each in steps of 0.01 mm or 0.001, so that equal
+ * grasps of two tessellations rank alike). Deterministic.
  */
 std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options = {});
 
@@ -111,6 +123,10 @@ struct GraspContext {
   std::string name;
   const CollisionWorld* scene = nullptr;  ///< everything there, the grasped part included
   int part = -1;                          ///< the grasped part's body in `scene`
+  /// mm: where the tool arrives from, this far back from the grasp along its approach axis z_G,
+  /// checked too when > 0 (the part's tray: the picking task starts there, SPEC 5.8,
+  /// ToolTaskOptions::approach); 0: the grasp pose only.
+  double approach = 0.0;
   /// The grasped part's pose T_WA. @pre scene and part set.
   [[nodiscard]] const Eigen::Isometry3d& T_WA() const { return scene->bodies()[static_cast<std::size_t>(part)].T_WS; }
 };
@@ -119,11 +135,17 @@ struct GraspContext {
 struct Feasibility {
   std::vector<std::string> obstacles;  ///< scene bodies the open tool penetrates, sorted
   bool hits_part = false;              ///< the open tool penetrates the grasped part itself
+  /// Bodies the open tool penetrates at the context's approach start, sorted (checked only when
+  /// the grasp pose is collision-free).
+  std::vector<std::string> approach_obstacles;
   bool unreachable = false;            ///< the arm does not reach it (checked only when collision-free)
   /// The arm's check, when one ran (collision-free and a ReachCheck given): IK's best residual.
   std::optional<IkResult> reach;
-  [[nodiscard]] bool feasible() const { return obstacles.empty() && !hits_part && !unreachable; }
-  /// "" when feasible, else e.g. "hits P3, table", "hits the part", "unreachable (IK residual
+  [[nodiscard]] bool feasible() const {
+    return obstacles.empty() && !hits_part && approach_obstacles.empty() && !unreachable;
+  }
+  /// "" when feasible, else e.g. "hits P3, table", "hits the part", "its approach start hits
+  /// tray_P2", "unreachable (IK residual
   /// 12.4 mm, 3.1 deg)", "out of reach (41.0 mm beyond the arm's reach)".
   [[nodiscard]] std::string reason() const;
 
@@ -134,8 +156,10 @@ struct Feasibility {
 /**
  * SPEC 5.2 feasibility: the tool at T_WA T_AG collides with no body of the scene, the grasped
  * part included (the gripper both open to min(stroke, width + 2 open_clearance) and closed to
- * the width, where its pads touch the part), and `reach` (when given) accepts the pose. The
- * obstacles named are those of the open gripper, or of the closed one when the open one is free.
+ * the width, where its pads touch the part), the open tool collides with nothing at the
+ * context's approach start either (when context.approach > 0), and `reach` (when given, checked
+ * last) accepts the pose. The obstacles named are those of the open gripper, or of the closed one
+ * when the open one is free.
  * Collision in the sense of collision_world.hpp (touching is fine).
  */
 Feasibility check_grasp(const Grasp& grasp, const GraspContext& context, const Gripper& gripper,

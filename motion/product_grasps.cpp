@@ -4,6 +4,7 @@
 
 #include "motion/reach.hpp"
 #include "motion/scenes.hpp"
+#include "motion/tasks.hpp"
 #include "parallel/bytes.hpp"
 #include "parallel/jobs.hpp"
 
@@ -57,6 +58,8 @@ std::string encode_column(const std::vector<Feasibility>& column) {
     out.u64(f.obstacles.size());
     for (const std::string& o : f.obstacles) out.text(o);
     out.u64(f.hits_part ? 1 : 0);
+    out.u64(f.approach_obstacles.size());
+    for (const std::string& o : f.approach_obstacles) out.text(o);
     out.u64(f.unreachable ? 1 : 0);
     out.u64(f.reach ? 1 : 0);
     if (!f.reach) continue;
@@ -77,6 +80,8 @@ std::vector<Feasibility> decode_column(const std::string& bytes) {
     f.obstacles.resize(in.u64());
     for (std::string& o : f.obstacles) o = in.text();
     f.hits_part = in.u64() != 0;
+    f.approach_obstacles.resize(in.u64());
+    for (std::string& o : f.approach_obstacles) o = in.text();
     f.unreachable = in.u64() != 0;
     if (in.u64() == 0) continue;
     IkResult& r = f.reach.emplace();
@@ -141,7 +146,11 @@ ProductGrasps product_grasps(const geometry::Assembly& assembly, const Cell& cel
     const PartGrasps& out = result.parts[task / scenes.size()];
     const std::size_t c = task % scenes.size();
     const CollisionWorld world(scenes[c], out.eps_c);
-    const GraspContext context{result.contexts[c], &world, static_cast<int>(cell_static.size() + out.part)};
+    // In its tray the tool arrives from the picking task's start (SPEC 5.8): a grasp whose start
+    // meets the tray's wall or a neighbouring part cannot be picked (chainsaw P2: a side grasp of
+    // the motor towards the next tray).
+    const double approach = c == 0 ? ToolTaskOptions{}.approach : 0.0;
+    const GraspContext context{result.contexts[c], &world, static_cast<int>(cell_static.size() + out.part), approach};
     // IK seeded along the sorted candidates, within this job only: rank- and thread-count independent.
     const ReachCheck reach = reachability.continuing_check();
     std::vector<Feasibility> column;

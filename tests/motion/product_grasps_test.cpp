@@ -139,7 +139,7 @@ TEST(ProductGrasps, ReachIsCheckedOnlyForCollisionFreeGraspsAndWithinTolerance) 
   for (const PartGrasps& p : chainsaw_grasps().parts)
     for (const auto& column : p.feasibility)
       for (const Feasibility& f : column) {
-        ASSERT_EQ(f.reach.has_value(), f.obstacles.empty() && !f.hits_part);
+        ASSERT_EQ(f.reach.has_value(), f.obstacles.empty() && !f.hits_part && f.approach_obstacles.empty());
         if (!f.reach) continue;
         EXPECT_EQ(f.unreachable, !f.reach->reachable());
         if (f.reach->reachable()) {
