@@ -1,7 +1,9 @@
 // asm-plan on the STEP product rod_brackets (datasets/step_products.cpp): the rod (r 5 mm, lying in
 // its tray) is taken by its fingertips (motion/grasps.hpp, GraspOptions::tip_clearance), so the
 // product has available orders: the base plate, then a bracket, the rod through its bore, the other
-// bracket slid onto the rod; or the rod after both brackets.
+// bracket slid onto the rod; or the rod after both brackets. The same for each variant writing the
+// rod's surface another way (analytic, surface of revolution, B-spline, extrusion of a B-spline
+// circle): the same geometry, tessellated differently by OCCT, gets the same grasps (issue 10).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -20,13 +22,13 @@ namespace {
 
 using nlohmann::json;
 
-class ThinPartsCli : public CliHarness {
+class ThinPartsCli : public CliHarness, public ::testing::WithParamInterface<std::string> {
  protected:
-  ThinPartsCli() : CliHarness(tool("asm-plan"), "thin-parts-cli") {}
+  ThinPartsCli() : CliHarness(tool("asm-plan"), "thin-parts-cli-" + GetParam()) {}
 };
 
-TEST_F(ThinPartsCli, TheRodOfRodBracketsIsPickedByItsFingertipsAndEveryTrialIsAvailable) {
-  const Result r = run(quoted(kDatasets / "step" / "rod_brackets" / "rod_brackets.step") +
+TEST_P(ThinPartsCli, TheRodOfRodBracketsIsPickedByItsFingertipsAndEveryTrialIsAvailable) {
+  const Result r = run(quoted(kDatasets / "step" / GetParam() / (GetParam() + ".step")) +
                        " -o out --planner rrtconnect --trials 20 --generations 40 --threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, ::testing::Not(HasSubstr("no grasp usable at a placement is feasible in its tray")));
@@ -55,21 +57,26 @@ TEST_F(ThinPartsCli, TheRodOfRodBracketsIsPickedByItsFingertipsAndEveryTrialIsAv
   // The rod's grasp in its step: straight down across its diameter between the brackets, the
   // fingertips 1 mm (tip_clearance) above its lowest point: axis at z = 10 (plate) + 28 (bore) = 38,
   // lowest point 33, tips 34, the TCP half a pad (20 mm) above them at 54; y on the axis (30); x
-  // with the 27 mm fingers clear of both uprights (x 20..28 and 92..100): 41.5..78.5.
+  // at the rod's centre of mass, 60 (the best-ranked grasp, com_distance 0, with the 27 mm fingers
+  // clear of both uprights, x 20..28 and 92..100). Up to the tessellations' differences: the rod's
+  // axis as OCCT's B-spline mesh puts it is 3e-5 mm off (asm-relations' centroid), its lowest
+  // vertex up to the mesh's deflection above the circle's bottom; 0.05 mm covers both.
   const json* step = nullptr;
   for (const json& s : plan["steps"])
     if (s["part"] == "rod") step = &s;
   ASSERT_NE(step, nullptr);
   const json& grasp = (*step)["motion"]["grasp"];
   EXPECT_EQ((*step)["motion"]["tool"], "gripper");
-  EXPECT_NEAR(grasp["translation"][2].get<double>(), 54.0, 1e-6);
-  EXPECT_NEAR(grasp["translation"][1].get<double>(), 30.0, 1e-6);
-  EXPECT_GE(grasp["translation"][0].get<double>(), 41.5);
-  EXPECT_LE(grasp["translation"][0].get<double>(), 78.5);
+  EXPECT_NEAR(grasp["translation"][2].get<double>(), 54.0, 0.05);
+  EXPECT_NEAR(grasp["translation"][1].get<double>(), 30.0, 0.05);
+  EXPECT_NEAR(grasp["translation"][0].get<double>(), 60.0, 0.05);
   // The approach z_G = R e_z points down: R_zz = 1 - 2 (x^2 + y^2) of the quaternion [w, x, y, z].
   const json& q = grasp["quaternion"];
   EXPECT_NEAR(1.0 - 2.0 * (std::pow(q[1].get<double>(), 2) + std::pow(q[2].get<double>(), 2)), -1.0, 1e-9);
 }
+
+INSTANTIATE_TEST_SUITE_P(RodSurfaces, ThinPartsCli,
+                         ::testing::Values("rod_brackets", "rod_brackets_revolution", "rod_brackets_bspline", "rod_brackets_extrusion"));
 
 }  // namespace
 }  // namespace asmplan::cli_testing
