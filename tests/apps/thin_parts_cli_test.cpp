@@ -58,9 +58,10 @@ TEST_P(ThinPartsCli, TheRodOfRodBracketsIsPickedByItsFingertipsAndEveryTrialIsAv
   // fingertips 1 mm (tip_clearance) above its lowest point: axis at z = 10 (plate) + 28 (bore) = 38,
   // lowest point 33, tips 34, the TCP half a pad (20 mm) above them at 54; y on the axis (30); x
   // at the rod's centre of mass, 60 (the best-ranked grasp, com_distance 0, with the 27 mm fingers
-  // clear of both uprights, x 20..28 and 92..100). Up to the tessellations' differences: the rod's
-  // axis as OCCT's B-spline mesh puts it is 3e-5 mm off (asm-relations' centroid), its lowest
-  // vertex up to the mesh's deflection above the circle's bottom; 0.05 mm covers both.
+  // clear of both uprights, x 20..28 and 92..100). Up to the tessellations' differences: the
+  // contacts lie on the mesh's chords, up to a sagitta inside the circle and unequally on the two
+  // sides (the B-spline mesh puts the TCP 2.1e-3 mm off y = 30), the lowest vertex up to the
+  // mesh's deflection above the circle's bottom; 0.05 mm covers both.
   const json* step = nullptr;
   for (const json& s : plan["steps"])
     if (s["part"] == "rod") step = &s;
