@@ -298,9 +298,11 @@ struct Model {
 /// the contact search, or all); see grown_from for what happens at its border.
 class CylinderFinder {
  public:
-  CylinderFinder(const geometry::Mesh& mesh, const Facets& facets, double parallel_angle, std::vector<char> in_scope)
+  /// `taken`: per facet, whether another surface (a cone) has it already.
+  CylinderFinder(const geometry::Mesh& mesh, const Facets& facets, double parallel_angle, std::vector<char> in_scope,
+                 std::vector<bool> taken)
       : mesh_(mesh), facets_(facets), sin_tilt_(std::sin(std::min(parallel_angle, kMaxTilt))), cos_tol_(std::cos(parallel_angle)),
-        in_scope_(std::move(in_scope)), assigned_(facets.facets.size(), false), failed_(facets.facets.size(), false),
+        in_scope_(std::move(in_scope)), assigned_(std::move(taken)), failed_(facets.facets.size(), false),
         visit_mark_(facets.facets.size(), 0) {}
 
   std::vector<CylinderSurface> run() {
@@ -755,6 +757,226 @@ class CylinderFinder {
   unsigned stamp_ = 0;
 };
 
+// ---- cones -------------------------------------------------------------------------------------
+
+/// Half-angles read as cones (analyse_surface): below, a drafted bore is a cylinder's tilt noise;
+/// above, a plane's.
+constexpr double kMinHalfAngle = 1.0 * kDegree;
+constexpr double kMaxHalfAngle = 89.0 * kDegree;
+/// Facet planes that (nearly) share a line, as a cylinder's do, fix no apex: the smallest
+/// eigenvalue of sum n n^T below this fraction of the largest. Three adjacent facets of a 96-gon
+/// cone at 80 degrees give about 1e-5.
+constexpr double kApexRank = 1e-8;
+
+/// Facets a cone needs. Any three planes meet at a point, so three facets fit some cone: a flat
+/// cone's cap, meeting its side at a few degrees, with two side facets fits one whose apex lies in
+/// the cap's plane; a fourth facet is the first test.
+constexpr std::size_t kMinConeFacets = 4;
+
+/// A cone hypothesis: apex, unit axis d (towards the surface) with a basis (e1, e2) across it.
+struct ConeModel {
+  Vec3 apex = Vec3::Zero(), d = Vec3::UnitZ(), e1 = Vec3::UnitX(), e2 = Vec3::UnitY();
+  double half_angle = 0.0;
+  int side = 1;  ///< +1 convex (solid inside), -1 concave
+
+  void set_axis(const Vec3& axis) {
+    d = axis.normalized();
+    std::tie(e1, e2) = perpendicular_basis(d);
+  }
+  [[nodiscard]] double axial(const Vec3& p) const { return (p - apex).dot(d); }
+  [[nodiscard]] Vec2 across(const Vec3& p) const { return {(p - apex).dot(e1), (p - apex).dot(e2)}; }
+};
+
+/// Seeds and growth of the cone search over the whole part (see analyse_surface).
+class ConeFinder {
+ public:
+  ConeFinder(const geometry::Mesh& mesh, const Facets& facets)
+      : mesh_(mesh), facets_(facets), assigned_(facets.facets.size(), false), failed_(facets.facets.size(), false),
+        visit_mark_(facets.facets.size(), 0) {}
+
+  std::vector<ConeSurface> run() {
+    std::vector<ConeSurface> out;
+    for (const auto& [a, b] : facets_.curved_joints) {
+      if (!seedable(a, b)) continue;
+      const auto found = attempt(a, b);
+      if (!found) continue;
+      for (int f : found->first) assigned_[static_cast<std::size_t>(f)] = true;
+      out.push_back(surface(found->first, found->second));
+    }
+    return out;
+  }
+
+  /// Per facet: whether a cone took it.
+  [[nodiscard]] const std::vector<bool>& assigned() const { return assigned_; }
+
+ private:
+  using Found = std::optional<std::pair<std::vector<int>, ConeModel>>;
+
+  [[nodiscard]] const Facet& facet(int f) const { return facets_.facets[static_cast<std::size_t>(f)]; }
+  [[nodiscard]] const Vec3& vertex(int v) const { return mesh_.vertices[static_cast<std::size_t>(v)]; }
+  [[nodiscard]] Vec3 centre_of(int f) const {
+    Vec3 c = Vec3::Zero();
+    for (int v : facet(f).vertices) c += vertex(v);
+    return c / static_cast<double>(facet(f).vertices.size());
+  }
+
+  [[nodiscard]] bool seedable(int a, int b) const {
+    if (assigned_[static_cast<std::size_t>(a)] || assigned_[static_cast<std::size_t>(b)]) return false;
+    return !(failed_[static_cast<std::size_t>(a)] && failed_[static_cast<std::size_t>(b)]);
+  }
+
+  /// The cone through the joint (a, b) and a third facet curved-joined to b or a, or nullopt.
+  [[nodiscard]] Found attempt(int a, int b) {
+    std::vector<int> thirds;
+    for (int f : {b, a})
+      for (int c : facets_.curved_neighbours[static_cast<std::size_t>(f)])
+        if (c != a && c != b && !assigned_[static_cast<std::size_t>(c)] &&
+            std::find(thirds.begin(), thirds.end(), c) == thirds.end())
+          thirds.push_back(c);
+    for (int c : thirds) {
+      const std::vector<int> seeds = {a, b, c};
+      auto model = fitted(seeds);
+      if (!model || !std::all_of(seeds.begin(), seeds.end(), [&](int f) { return fits(f, *model); })) continue;
+      std::vector<int> grown = grow(seeds, *model);
+      bool ok = true;
+      for (int pass = 0; pass < 2 && ok; ++pass) {  // refit on the grown facets, grow again
+        model = fitted(grown);
+        ok = model.has_value();
+        if (ok) grown = grow(seeds, *model);
+      }
+      if (ok && grown.size() >= kMinConeFacets) return std::pair{std::move(grown), *model};
+      for (int f : grown) failed_[static_cast<std::size_t>(f)] = true;
+    }
+    return std::nullopt;
+  }
+
+  /// Apex, axis, half-angle and side fitted to `members`' facets (see analyse_surface), or nullopt
+  /// when their planes fix no apex, their normals lie in no plane or the half-angle is out of range.
+  [[nodiscard]] std::optional<ConeModel> fitted(const std::vector<int>& members) const {
+    Eigen::Matrix3d planes = Eigen::Matrix3d::Zero();
+    Vec3 rhs = Vec3::Zero(), mean_normal = Vec3::Zero();
+    for (int f : members) {
+      const Eigen::Matrix3d nn = facet(f).normal * facet(f).normal.transpose();
+      planes += nn;
+      rhs += nn * centre_of(f);
+      mean_normal += facet(f).normal;
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> apex_eigen(planes);
+    if (apex_eigen.info() != Eigen::Success || !(apex_eigen.eigenvalues()[0] > kApexRank * apex_eigen.eigenvalues()[2]))
+      return std::nullopt;
+    ConeModel m;
+    m.apex = apex_eigen.eigenvectors() * apex_eigen.eigenvalues().cwiseInverse().asDiagonal() *
+             apex_eigen.eigenvectors().transpose() * rhs;
+    mean_normal /= static_cast<double>(members.size());
+    Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+    for (int f : members) spread += (facet(f).normal - mean_normal) * (facet(f).normal - mean_normal).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axis_eigen(spread);
+    if (axis_eigen.info() != Eigen::Success || !(axis_eigen.eigenvalues()[0] <= 1e-3 * axis_eigen.eigenvalues()[1]))
+      return std::nullopt;
+    m.set_axis(axis_eigen.eigenvectors().col(0));
+    double towards = 0.0, facing = 0.0, angle = 0.0;
+    for (int f : members) towards += m.axial(centre_of(f));
+    if (towards < 0.0) m.set_axis(-m.d);
+    for (int f : members) {
+      double rim = 0.0;  // the facet's largest atan(rho / t): its vertices on the cone
+      for (int v : facet(f).vertices) {
+        const double t = m.axial(vertex(v)), rho = m.across(vertex(v)).norm();
+        if (rho > 0.0) rim = std::max(rim, std::atan2(rho, t));
+      }
+      angle += rim;
+      const Vec3 c = centre_of(f);
+      facing += facet(f).normal.dot(c - m.apex - m.axial(c) * m.d);
+    }
+    m.half_angle = angle / static_cast<double>(members.size());
+    m.side = facing > 0.0 ? 1 : -1;
+    if (!(m.half_angle >= kMinHalfAngle && m.half_angle <= kMaxHalfAngle)) return std::nullopt;
+    return m;
+  }
+
+  /// Whether facet f lies on the model's cone (see analyse_surface).
+  [[nodiscard]] bool fits(int f, const ConeModel& m) const {
+    const Facet& fa = facet(f);
+    const double tan_half = std::tan(m.half_angle);
+    double t_max = 0.0;
+    for (int v : fa.vertices) t_max = std::max(t_max, m.axial(vertex(v)));
+    const double tol = kOnCircle * t_max * tan_half;
+    if (!(tol > 0.0) || std::abs(fa.normal.dot(m.apex - vertex(fa.vertices.front()))) > tol) return false;
+    std::vector<double> angles;
+    for (int v : fa.vertices) {
+      const double t = m.axial(vertex(v));
+      const Vec2 q = m.across(vertex(v));
+      const double rho = q.norm(), cone = t * tan_half;
+      if (t < -tol || rho > cone + tol || rho < cone * std::cos(0.5 * kMaxFacetAngle) - tol) return false;
+      if (rho > tol) angles.push_back(angle_of(q));
+    }
+    if (angles.size() < 2) return false;
+    std::sort(angles.begin(), angles.end());
+    double largest_gap = angles.front() + kTwoPi - angles.back();
+    for (std::size_t i = 1; i < angles.size(); ++i) largest_gap = std::max(largest_gap, angles[i] - angles[i - 1]);
+    const double span = kTwoPi - largest_gap;
+    if (span > kMaxFacetAngle) return false;
+    // The facet is the tangent plane of the cone inscribed through its chord, whose half-angle is
+    // atan(tan(half) cos(span / 2)): its normal leans that far from the radial plane (towards the
+    // apex for a convex cone), within the cylinders' tilt bound. A cap meeting a flat cone at a few
+    // degrees fits the planes of a seed, not this.
+    const double leaning = std::asin(std::clamp(-m.side * fa.normal.dot(m.d), -1.0, 1.0));
+    if (std::abs(leaning - std::atan(tan_half * std::cos(0.5 * span))) > kMaxTilt) return false;
+    const Vec3 c = centre_of(f);
+    const Vec3 radial = c - m.apex - m.axial(c) * m.d;
+    return (fa.normal.dot(radial) > 0.0 ? 1 : -1) == m.side;
+  }
+
+  /// Breadth-first growth over curved joints from the seeds that fit, keeping facets that fit.
+  [[nodiscard]] std::vector<int> grow(const std::vector<int>& seeds, const ConeModel& m) {
+    std::vector<int> members;
+    ++stamp_;
+    auto visited = [&](int f) -> bool {
+      unsigned& mark = visit_mark_[static_cast<std::size_t>(f)];
+      const bool seen = mark == stamp_;
+      mark = stamp_;
+      return seen;
+    };
+    std::deque<int> queue;
+    for (int s : seeds)
+      if (!visited(s) && fits(s, m)) queue.push_back(s);
+    while (!queue.empty()) {
+      const int f = queue.front();
+      queue.pop_front();
+      members.push_back(f);
+      for (int g : facets_.curved_neighbours[static_cast<std::size_t>(f)])
+        if (!assigned_[static_cast<std::size_t>(g)] && !visited(g) && fits(g, m)) queue.push_back(g);
+    }
+    std::sort(members.begin(), members.end());
+    return members;
+  }
+
+  [[nodiscard]] ConeSurface surface(const std::vector<int>& members, const ConeModel& m) const {
+    ConeSurface s;
+    s.apex = m.apex;
+    s.axis = m.d;
+    s.half_angle = m.half_angle;
+    s.convex = m.side > 0;
+    s.axis_min = std::numeric_limits<double>::infinity();
+    s.axis_max = -s.axis_min;
+    for (int f : members) {
+      s.triangles.insert(s.triangles.end(), facet(f).triangles.begin(), facet(f).triangles.end());
+      for (int v : facet(f).vertices) {
+        s.axis_min = std::min(s.axis_min, std::max(0.0, m.axial(vertex(v))));
+        s.axis_max = std::max(s.axis_max, m.axial(vertex(v)));
+      }
+    }
+    std::sort(s.triangles.begin(), s.triangles.end());
+    return s;
+  }
+
+  const geometry::Mesh& mesh_;
+  const Facets& facets_;
+  std::vector<bool> assigned_;
+  std::vector<bool> failed_;          ///< per facet: member of a grown region that made no cone
+  std::vector<unsigned> visit_mark_;  ///< per facet: the grow() call that last visited it
+  unsigned stamp_ = 0;
+};
+
 /// A frame about an axis for angles and axial coordinates.
 struct AxisFrame {
   Vec3 point, d, e1, e2;
@@ -822,13 +1044,26 @@ std::vector<double> sample_angles(const Intervals& cover, bool full) {
   return angles;
 }
 
+/// Drops the triangles of `surfaces` marked in `taken`, and the surfaces left with less than half
+/// of theirs.
+template <class Surface>
+void cede_triangles(std::vector<Surface>& surfaces, const std::vector<char>& taken) {
+  std::vector<Surface> kept;
+  for (Surface& s : surfaces) {
+    const std::size_t before = s.triangles.size();
+    std::erase_if(s.triangles, [&](int t) { return taken[static_cast<std::size_t>(t)] != 0; });
+    if (2 * s.triangles.size() >= before) kept.push_back(std::move(s));
+  }
+  surfaces = std::move(kept);
+}
+
 /// The plain cylinders and the helical threads (relations/threads.hpp) of a part. Thread candidates
 /// are the triangles of small facets (at most 2 % of the part's area: large flat faces, a nut's
 /// hex sides, are no thread); a thread takes its triangles, so a crest or root strip read as a
-/// thin cylinder goes to the thread, and a cylinder left with less than half its triangles is
-/// dropped.
-std::vector<CylinderSurface> with_threads(std::vector<CylinderSurface> cylinders, const geometry::Mesh& mesh,
-                                          const MeshSurface& surface, const Facets& facets) {
+/// thin cylinder (or a flank read as a short cone, from `cones`) goes to the thread, and a cylinder
+/// or cone left with less than half its triangles is dropped.
+std::vector<CylinderSurface> with_threads(std::vector<CylinderSurface> cylinders, std::vector<ConeSurface>& cones,
+                                          const geometry::Mesh& mesh, const MeshSurface& surface, const Facets& facets) {
   double total = 0.0;
   for (double a : surface.areas) total += a;
   std::vector<char> candidate(mesh.triangles.size(), 0);
@@ -840,14 +1075,10 @@ std::vector<CylinderSurface> with_threads(std::vector<CylinderSurface> cylinders
   std::vector<char> in_thread(mesh.triangles.size(), 0);
   for (const CylinderSurface& s : threads)
     for (int t : s.triangles) in_thread[static_cast<std::size_t>(t)] = 1;
-  std::vector<CylinderSurface> out;
-  for (CylinderSurface& c : cylinders) {
-    const std::size_t before = c.triangles.size();
-    std::erase_if(c.triangles, [&](int t) { return in_thread[static_cast<std::size_t>(t)] != 0; });
-    if (2 * c.triangles.size() >= before) out.push_back(std::move(c));
-  }
-  out.insert(out.end(), std::make_move_iterator(threads.begin()), std::make_move_iterator(threads.end()));
-  return out;
+  cede_triangles(cylinders, in_thread);
+  cede_triangles(cones, in_thread);
+  cylinders.insert(cylinders.end(), std::make_move_iterator(threads.begin()), std::make_move_iterator(threads.end()));
+  return cylinders;
 }
 
 /// Per facet: whether one of its triangles' bounding boxes meets one of `near` (all when nullptr).
@@ -887,10 +1118,15 @@ MeshSurface analysed(const geometry::Mesh& mesh, double parallel_angle_deg,
   out.facet_of.assign(n, -1);
   for (std::size_t f = 0; f < facets.facets.size(); ++f)
     for (int t : facets.facets[f].triangles) out.facet_of[static_cast<std::size_t>(t)] = static_cast<int>(f);
-  CylinderFinder finder(mesh, facets, parallel_angle_deg * kDegree, facets_near(mesh, facets, near));
-  out.cylinders = with_threads(finder.run(), mesh, out, facets);
+  ConeFinder cones(mesh, facets);
+  out.cones = cones.run();
+  CylinderFinder finder(mesh, facets, parallel_angle_deg * kDegree, facets_near(mesh, facets, near), cones.assigned());
+  out.cylinders = with_threads(finder.run(), out.cones, mesh, out, facets);
   for (std::size_t c = 0; c < out.cylinders.size(); ++c)
     for (int t : out.cylinders[c].triangles) out.cylinder_of[static_cast<std::size_t>(t)] = static_cast<int>(c);
+  out.cone_of.assign(n, -1);
+  for (std::size_t c = 0; c < out.cones.size(); ++c)
+    for (int t : out.cones[c].triangles) out.cone_of[static_cast<std::size_t>(t)] = static_cast<int>(c);
   return out;
 }
 

@@ -27,12 +27,27 @@ struct CylinderSurface {
   std::vector<int> triangles;            ///< indices into the part's mesh, ascending
 };
 
+/// A tessellated conical surface of one part (a countersink, a chamfer, a conical seat or tip; full
+/// ring or partial arc). SPEC 5.4's features: one conical face is one feature, as a cylinder's
+/// facets are one. The relations' categories do not use it (SPEC 3.2 puts cones in `other`; see
+/// docs/architecture.md, "Cones in the surface analysis").
+struct ConeSurface {
+  Eigen::Vector3d apex = Eigen::Vector3d::Zero();   ///< where the generator lines meet, mm
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, from the apex towards the surface (it widens that way)
+  double half_angle = 0.0;               ///< between the axis and a generator line, radians
+  double axis_min = 0.0, axis_max = 0.0; ///< extent along `axis` from `apex`, mm (0 <= min < max)
+  bool convex = true;                    ///< true: the solid is inside (a chamfered tip, a countersunk head); false: a countersink, a seat
+  std::vector<int> triangles;            ///< indices into the part's mesh, ascending
+};
+
 /// What the contact search needs to know about each triangle of a part.
 struct MeshSurface {
   std::vector<Eigen::Vector3d> normals;  ///< unit outward normal per triangle; zero when degenerate
   std::vector<double> areas;             ///< per triangle, mm^2
   std::vector<CylinderSurface> cylinders;
   std::vector<int> cylinder_of;          ///< per triangle: index into `cylinders`, or -1
+  std::vector<ConeSurface> cones;
+  std::vector<int> cone_of;              ///< per triangle: index into `cones`, or -1 (never also a cylinder's)
   /// per triangle: its flat facet (edge-connected triangles whose normals differ by < 0.05 deg),
   /// numbered in order of the facets' lowest triangle; -1 for degenerate triangles.
   std::vector<int> facet_of;
@@ -40,7 +55,25 @@ struct MeshSurface {
 };
 
 /**
- * Normals, areas and the cylindrical surfaces of a closed mesh.
+ * Normals, areas and the cylindrical and conical surfaces of a closed mesh.
+ *
+ * Cones are found first, over the whole part (analyse_surface_near too), and their facets are
+ * taken from the cylinder search: a countersink's facets would otherwise pass, three by three,
+ * for thin cylinders about its generator lines. A tessellated cone's facets are planes through
+ * its apex (each holds two generator lines), so the search seeds at a curved joint (a, b) with a
+ * third facet c curved-joined to either, takes the apex as the least-squares point of the facet
+ * planes (rejected when they nearly share a line: a cylinder's facets do), the axis as the normal
+ * of the plane the facet normals' tips lie in (the normals make one angle with the axis:
+ * smallest eigenvector of their centred scatter) and the half-angle from the vertices (per facet
+ * the largest atan(rho / t), its rim; averaged), then grows over curved joints keeping facets
+ * whose plane passes within 1 % of the cone radius of the apex, whose vertices lie between the
+ * cone and the polygon inscribed at 31 degrees steps (1 % of the radius), spanning at most 31
+ * degrees about the axis, facing away from the axis for a convex cone and towards it for a
+ * concave one, and leaning from the radial plane as the cone inscribed through their chord does
+ * (within 0.5 degrees); refits and grows again. Four facets or more (any three planes meet at a
+ * point, so any three facets fit some cone) with a half-angle between 1 and 89
+ * degrees make a cone (below 1 degree a drafted bore reads as a cylinder's tilt noise, above 89
+ * as a plane). A UV sphere's bands and polar fans are cones too (they are tessellated as cones).
  *
  * Method: vertices are welded by exact position; edge-adjacent triangles whose normals differ by
  * less than 0.05 degrees form flat facets. Two facets meeting at 0.05..31 degrees are a candidate
