@@ -25,17 +25,20 @@ std::string triple(Vector3d v) {
   return out.str();
 }
 
-/// The angle about the axis covered by the cylinder's triangles (the union of each triangle's
-/// angular interval), degrees: 360 for a full ring, 180 for a half bore.
-double covered_arc_deg(const CylinderSurface& c, const geometry::Mesh& mesh) {
+/// The angle about the axis through `point` covered by `triangles` (the union of each triangle's
+/// angular interval), degrees: 360 for a full ring, 180 for a half bore. A corner on the axis (a
+/// cone's apex) is at angle 0 and widens its triangle's interval to the largest gap's complement,
+/// which a fan of such triangles covers anyway.
+double covered_arc_deg(const Vector3d& point, const Vector3d& axis, const std::vector<int>& triangles,
+                       const geometry::Mesh& mesh) {
   constexpr double kTurn = 2.0 * std::numbers::pi;
-  const Vector3d helper = std::abs(c.axis.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
-  const Vector3d u = helper.cross(c.axis).normalized(), v = c.axis.cross(u);
+  const Vector3d helper = std::abs(axis.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+  const Vector3d u = helper.cross(axis).normalized(), v = axis.cross(u);
   std::vector<std::pair<double, double>> intervals;  // in [0, 2 pi), wrapped ones split
-  for (int t : c.triangles) {
+  for (int t : triangles) {
     std::array<double, 3> a{};
     for (int k = 0; k < 3; ++k) {
-      const Vector3d d = mesh.corner(static_cast<std::size_t>(t), k) - c.axis_point;
+      const Vector3d d = mesh.corner(static_cast<std::size_t>(t), k) - point;
       a[static_cast<std::size_t>(k)] = std::fmod(std::atan2(d.dot(v), d.dot(u)) + kTurn, kTurn);
     }
     std::sort(a.begin(), a.end());
@@ -71,13 +74,18 @@ SurfaceSummary summarise_surfaces(const geometry::Mesh& mesh, double parallel_an
   const MeshSurface surface = analyse_surface(mesh, parallel_angle_deg);
   SurfaceSummary out;
   for (const CylinderSurface& c : surface.cylinders)
-    out.cylinders.push_back({c.axis_point, c.axis, c.radius, c.axis_max - c.axis_min, covered_arc_deg(c, mesh), c.convex,
-                             c.lead, static_cast<int>(c.triangles.size())});
+    out.cylinders.push_back({c.axis_point, c.axis, c.radius, c.axis_max - c.axis_min,
+                             covered_arc_deg(c.axis_point, c.axis, c.triangles, mesh), c.convex, c.lead,
+                             static_cast<int>(c.triangles.size())});
+  for (const ConeSurface& c : surface.cones)
+    out.cones.push_back({c.apex, c.axis, c.half_angle * 180.0 / std::numbers::pi, c.axis_min, c.axis_max,
+                         covered_arc_deg(c.apex, c.axis, c.triangles, mesh), c.convex,
+                         static_cast<int>(c.triangles.size())});
   std::vector<PlaneSummary> facets;
   std::vector<std::size_t> first;  // first triangle per facet, for the tie order
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const int f = surface.facet_of[t];
-    if (f < 0 || surface.cylinder_of[t] >= 0) continue;
+    if (f < 0 || surface.cylinder_of[t] >= 0 || surface.cone_of[t] >= 0) continue;
     const auto index = static_cast<std::size_t>(f);
     if (index >= facets.size()) {
       facets.resize(index + 1);
@@ -118,7 +126,17 @@ nlohmann::json surfaces_json(const SurfaceSummary& surfaces) {
                          {"shaft", c.shaft},
                          {"thread_lead", c.thread_lead},
                          {"triangles", c.triangles}});
-  return {{"planes", planes}, {"cylinders", cylinders}};
+  nlohmann::json cones = nlohmann::json::array();
+  for (const ConeSummary& c : surfaces.cones)
+    cones.push_back({{"apex", vec(c.apex)},
+                     {"axis", vec(c.axis)},
+                     {"half_angle_deg", c.half_angle_deg},
+                     {"axis_min", c.axis_min},
+                     {"axis_max", c.axis_max},
+                     {"arc_deg", c.arc_deg},
+                     {"convex", c.convex},
+                     {"triangles", c.triangles}});
+  return {{"planes", planes}, {"cylinders", cylinders}, {"cones", cones}};
 }
 
 void print_surfaces(const SurfaceSummary& surfaces, std::ostream& out, std::size_t max_planes) {
@@ -130,6 +148,11 @@ void print_surfaces(const SurfaceSummary& surfaces, std::ostream& out, std::size
     if (c.thread_lead != 0.0) out << ", lead " << std::setprecision(3) << c.thread_lead << " mm";
     out << ", " << c.triangles << " triangles\n";
   }
+  for (const ConeSummary& c : surfaces.cones)
+    out << "  cone (" << (c.convex ? "convex" : "concave") << ") half-angle " << std::setprecision(2) << c.half_angle_deg
+        << " deg, from " << std::setprecision(3) << c.axis_min << " to " << c.axis_max << " mm from apex "
+        << triple(c.apex) << " along " << triple(c.axis) << ", arc " << std::setprecision(1) << c.arc_deg << " deg, "
+        << c.triangles << " triangles\n";
   const std::size_t shown = std::min(max_planes, surfaces.planes.size());
   for (std::size_t i = 0; i < shown; ++i) {
     const PlaneSummary& p = surfaces.planes[i];

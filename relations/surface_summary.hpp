@@ -31,20 +31,33 @@ struct CylinderSummary {
   int triangles = 0;
 };
 
+/// A recognised cone (ConeSurface): a countersink, chamfer, conical seat or tip.
+struct ConeSummary {
+  Eigen::Vector3d apex = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, from the apex into the cone
+  double half_angle_deg = 0.0;
+  double axis_min = 0.0, axis_max = 0.0;  ///< extent along the axis from the apex, mm
+  double arc_deg = 0.0;  ///< covered angle about the axis, as a cylinder's
+  bool convex = true;    ///< the solid inside (a tip, a countersunk head) or outside (a countersink, a seat)
+  int triangles = 0;
+};
+
 struct SurfaceSummary {
   std::vector<PlaneSummary> planes;        ///< largest area first (ties: lower first triangle)
   std::vector<CylinderSummary> cylinders;  ///< in analyse_surface's order
+  std::vector<ConeSummary> cones;          ///< in analyse_surface's order
 };
 
-/// The planes and cylinders analyse_surface (relations/cylinders.hpp) finds on `mesh` (mm). Facets
-/// that belong to a cylinder are not listed as planes.
+/// The planes, cylinders and cones analyse_surface (relations/cylinders.hpp) finds on `mesh` (mm).
+/// Facets that belong to a cylinder or a cone are not listed as planes.
 SurfaceSummary summarise_surfaces(const geometry::Mesh& mesh, double parallel_angle_deg = 5.0);
 
 /// {"planes": [{normal, centroid, area, triangles}], "cylinders": [{axis_point, axis, radius, length,
-/// arc_deg, shaft, thread_lead, triangles}]}, mm (docs/formats.md, asmplan.inspect).
+/// arc_deg, shaft, thread_lead, triangles}], "cones": [{apex, axis, half_angle_deg, axis_min,
+/// axis_max, arc_deg, convex, triangles}]}, mm (docs/formats.md, asmplan.inspect).
 nlohmann::json surfaces_json(const SurfaceSummary& surfaces);
 
-/// Indented lines: every cylinder, then the `max_planes` largest planes and how many more.
+/// Indented lines: every cylinder and cone, then the `max_planes` largest planes and how many more.
 void print_surfaces(const SurfaceSummary& surfaces, std::ostream& out, std::size_t max_planes = 6);
 
 }  // namespace asmplan::relations

@@ -14,7 +14,10 @@
 #include "datasets/csg.hpp"
 #include "datasets/shapes.hpp"
 #include "geometry/primitives.hpp"
+#include "relations/classification.hpp"
+#include "relations/contacts.hpp"
 #include "relations/cylinders.hpp"
+#include "relations/surface_summary.hpp"
 
 namespace asmplan::relations {
 namespace {
@@ -155,6 +158,16 @@ TEST(AnalyseSurfaceCones, ACountersunkHoleIsOneConcaveConeOverABore) {
   ASSERT_EQ(surface.cylinders.size(), 1U);  // the bore stays a cylinder
   EXPECT_FALSE(surface.cylinders[0].convex);
   EXPECT_NEAR(surface.cylinders[0].radius, r, 1e-9);
+
+  // --inspect lists it as a cone all round, and none of its facets as a plane.
+  const SurfaceSummary summary = summarise_surfaces(mesh);
+  ASSERT_EQ(summary.cones.size(), 1U);
+  EXPECT_NEAR(summary.cones[0].half_angle_deg, 55.0, 1e-9);
+  EXPECT_NEAR(summary.cones[0].arc_deg, 360.0, 1e-9);
+  EXPECT_FALSE(summary.cones[0].convex);
+  EXPECT_NEAR(summary.cones[0].axis_max - summary.cones[0].axis_min, axial, 1e-9);
+  for (const PlaneSummary& p : summary.planes) EXPECT_NEAR(std::abs(p.normal.z()) * (1.0 - std::abs(p.normal.z())), 0.0, 1e-9);
+  EXPECT_EQ(surfaces_json(summary)["cones"].size(), 1U);
 }
 
 TEST(AnalyseSurfaceCones, AChamferedShaftIsACylinderPlusACone) {
@@ -196,6 +209,23 @@ TEST(AnalyseSurfaceCones, TheChainsawsCountersinksAreOneConeEach) {
     for (int t : c.triangles) facets.insert(surface.facet_of[static_cast<std::size_t>(t)]);
     EXPECT_EQ(facets.size(), 48U) << name;
   }
+}
+
+// docs/architecture.md, "Cones in the surface analysis": the relations keep their categories, and a
+// cone seated in a matching conical seat is SPEC 3.2's `other` (cones are listed there) through
+// the direction count of its facets' planar patches: 48 facets at 30 degrees from the axis.
+TEST(AnalyseSurfaceCones, AConeInAConicalSeatIsOther) {
+  const double half = 30.0 * kDeg, t = std::tan(half);
+  const geometry::Mesh plug = cone_solid(half, 2.0, 6.0, 48, 0.0);
+  const double z0 = 2.0 / t, z1 = 6.0 / t;
+  const geometry::Mesh plate = geometry::box(Vector3d(-12, -12, z0), Vector3d(12, 12, z1));
+  const std::vector<Vector2d> seat{{2.0 - t, z0 - 1.0}, {6.0 + t, z1 + 1.0}};
+  const geometry::Mesh seated = datasets::difference(plate, {datasets::revolved(seat, 48)});
+  ASSERT_EQ(analyse_surface(seated).cones.size(), 1U);
+  EXPECT_FALSE(analyse_surface(seated).cones[0].convex);
+  const ContactResult result = find_contacts(testing::two_parts(seated, plug));
+  ASSERT_EQ(result.pairs.size(), 1U);
+  EXPECT_EQ(classify(result.pairs[0], false), Category::other);
 }
 
 }  // namespace
