@@ -16,10 +16,17 @@ json pose_json(const Eigen::Isometry3d& T) {
           {"quaternion", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
+const char* surface_kind_name(SurfaceId::Kind kind) {
+  switch (kind) {
+    case SurfaceId::Kind::facet: return "facet";
+    case SurfaceId::Kind::cylinder: return "cylinder";
+    case SurfaceId::Kind::cone: return "cone";
+  }
+  return "facet";
+}
+
 json feature_json(const Feature& f) {
-  return {{"body", f.body},
-          {"surface", f.surface.kind == SurfaceId::Kind::cylinder ? "cylinder" : "facet"},
-          {"index", f.surface.index}};
+  return {{"body", f.body}, {"surface", surface_kind_name(f.surface.kind)}, {"index", f.surface.index}};
 }
 
 json contact_json(const ContactState& state) {

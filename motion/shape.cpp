@@ -55,6 +55,13 @@ Vector3d inward_offset(const Vector3d& pseudonormal_sum, std::span<const Vector3
   return -m * (1.0 / std::max(min_cos, 1.0 / Shape::kMaxOffsetScale));
 }
 
+/// The feature triangle t belongs to: its cylinder, its cone, else its flat facet.
+SurfaceId surface_id(const relations::MeshSurface& analysis, std::size_t t) {
+  if (analysis.cylinder_of[t] >= 0) return {SurfaceId::Kind::cylinder, analysis.cylinder_of[t]};
+  if (analysis.cone_of[t] >= 0) return {SurfaceId::Kind::cone, analysis.cone_of[t]};
+  return {SurfaceId::Kind::facet, analysis.facet_of[t]};
+}
+
 std::uint64_t edge_key(int a, int b) {
   if (a > b) std::swap(a, b);
   return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32U | static_cast<std::uint32_t>(b);
@@ -81,10 +88,7 @@ struct Shape::Impl {
     const relations::MeshSurface analysis = relations::analyse_surface(mesh);
     normals = analysis.normals;
     surfaces.resize(mesh.triangles.size());
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-      surfaces[t] = analysis.cylinder_of[t] >= 0 ? SurfaceId{SurfaceId::Kind::cylinder, analysis.cylinder_of[t]}
-                                                 : SurfaceId{SurfaceId::Kind::facet, analysis.facet_of[t]};
-    }
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) surfaces[t] = surface_id(analysis, t);
     build_skeleton(analysis.welded);
     build_clusters();
   }

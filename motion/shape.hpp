@@ -4,8 +4,8 @@
 /// cheap to build per task (a list of shapes and poses).
 ///
 /// What a shape holds besides its mesh and Embree scene:
-///  - a surface id per triangle: the cylinder of relations::analyse_surface it belongs to, else
-///    its flat facet (planar face group); these are the stable feature ids of contact states;
+///  - a surface id per triangle: the cylinder or cone of relations::analyse_surface it belongs to,
+///    else its flat facet (planar face group); these are the stable feature ids of contact states;
 ///  - the skeleton: the feature edges (edges whose two faces meet at more than kFlatEdgeAngle, or
 ///    with other than two faces) and their end vertices, each vertex with its inward offset
 ///    direction o (|o| = 1 / min cos between the angle-weighted pseudonormal and the faces at the
@@ -27,10 +27,12 @@
 
 namespace asmplan::motion {
 
-/// A stable surface id within one body: a cylinder of relations::analyse_surface (index into its
-/// `cylinders`), or else the flat facet a triangle lies in (index into its facet numbering).
+/// A stable surface id within one body: a cylinder or a cone of relations::analyse_surface (index
+/// into its `cylinders` or `cones`), or else the flat facet a triangle lies in (index into its facet
+/// numbering). A tessellated cone (a countersink, a chamfer) is one feature, as a cylinder's facets
+/// are one, so a part landing in a countersink arrives at one feature, not one per facet.
 struct SurfaceId {
-  enum class Kind : std::uint8_t { facet, cylinder };
+  enum class Kind : std::uint8_t { facet, cylinder, cone };
   Kind kind = Kind::facet;
   int index = -1;
   auto operator<=>(const SurfaceId&) const = default;
