@@ -790,14 +790,15 @@ struct ConeModel {
 /// Seeds and growth of the cone search over the whole part (see analyse_surface).
 class ConeFinder {
  public:
-  ConeFinder(const geometry::Mesh& mesh, const Facets& facets)
-      : mesh_(mesh), facets_(facets), assigned_(facets.facets.size(), false), failed_(facets.facets.size(), false),
-        visit_mark_(facets.facets.size(), 0) {}
+  /// `in_scope`: per facet, whether a seed may use it (all, or the facets near another part).
+  ConeFinder(const geometry::Mesh& mesh, const Facets& facets, const std::vector<char>& in_scope)
+      : mesh_(mesh), facets_(facets), in_scope_(in_scope), assigned_(facets.facets.size(), false),
+        failed_(facets.facets.size(), false), visit_mark_(facets.facets.size(), 0) {}
 
   std::vector<ConeSurface> run() {
     std::vector<ConeSurface> out;
     for (const auto& [a, b] : facets_.curved_joints) {
-      if (!seedable(a, b)) continue;
+      if (!(in_scope_[static_cast<std::size_t>(a)] || in_scope_[static_cast<std::size_t>(b)]) || !seedable(a, b)) continue;
       const auto found = attempt(a, b);
       if (!found) continue;
       for (int f : found->first) assigned_[static_cast<std::size_t>(f)] = true;
@@ -901,7 +902,8 @@ class ConeFinder {
     for (int v : fa.vertices) t_max = std::max(t_max, m.axial(vertex(v)));
     const double tol = kOnCircle * t_max * tan_half;
     if (!(tol > 0.0) || std::abs(fa.normal.dot(m.apex - vertex(fa.vertices.front()))) > tol) return false;
-    std::vector<double> angles;
+    std::vector<double>& angles = angles_;
+    angles.clear();
     for (int v : fa.vertices) {
       const double t = m.axial(vertex(v));
       const Vec2 q = m.across(vertex(v));
@@ -971,8 +973,10 @@ class ConeFinder {
 
   const geometry::Mesh& mesh_;
   const Facets& facets_;
+  const std::vector<char>& in_scope_;
   std::vector<bool> assigned_;
   std::vector<bool> failed_;          ///< per facet: member of a grown region that made no cone
+  mutable std::vector<double> angles_;  ///< fits()' scratch: one allocation per search, not per test
   std::vector<unsigned> visit_mark_;  ///< per facet: the grow() call that last visited it
   unsigned stamp_ = 0;
 };
@@ -1118,9 +1122,10 @@ MeshSurface analysed(const geometry::Mesh& mesh, double parallel_angle_deg,
   out.facet_of.assign(n, -1);
   for (std::size_t f = 0; f < facets.facets.size(); ++f)
     for (int t : facets.facets[f].triangles) out.facet_of[static_cast<std::size_t>(t)] = static_cast<int>(f);
-  ConeFinder cones(mesh, facets);
+  std::vector<char> scope = facets_near(mesh, facets, near);
+  ConeFinder cones(mesh, facets, scope);
   out.cones = cones.run();
-  CylinderFinder finder(mesh, facets, parallel_angle_deg * kDegree, facets_near(mesh, facets, near), cones.assigned());
+  CylinderFinder finder(mesh, facets, parallel_angle_deg * kDegree, std::move(scope), cones.assigned());
   out.cylinders = with_threads(finder.run(), out.cones, mesh, out, facets);
   for (std::size_t c = 0; c < out.cylinders.size(); ++c)
     for (int t : out.cylinders[c].triangles) out.cylinder_of[static_cast<std::size_t>(t)] = static_cast<int>(c);

@@ -57,9 +57,8 @@ struct MeshSurface {
 /**
  * Normals, areas and the cylindrical and conical surfaces of a closed mesh.
  *
- * Cones are found first, over the whole part (analyse_surface_near too), and their facets are
- * taken from the cylinder search: a countersink's facets would otherwise pass, three by three,
- * for thin cylinders about its generator lines. A tessellated cone's facets are planes through
+ * Cones are found first and their facets are taken from the cylinder search: a countersink's
+ * facets would otherwise pass, three by three, for thin cylinders about its generator lines. A tessellated cone's facets are planes through
  * its apex (each holds two generator lines), so the search seeds at a curved joint (a, b) with a
  * third facet c curved-joined to either, takes the apex as the least-squares point of the facet
  * planes (rejected when they nearly share a line: a cylinder's facets do), the axis as the normal
@@ -107,8 +106,10 @@ MeshSurface analyse_surface(const geometry::Mesh& mesh, double parallel_angle_de
  * curved joint in discovery order, where analyse_surface seeds it, so it has the members, axis,
  * radius and extent analyse_surface gives it; cylinders with no facet near are left out (also
  * from the join of coaxial arcs: a split bore's arc far from every other part adds no extent).
- * A candidate failing a shape test near is not judged again. Normals, areas, facets, welded ids
- * and the helical threads are those of the whole part.
+ * A candidate failing a shape test near is not judged again. Cones are seeded at the curved joints
+ * with a facet near and grown over the whole part (they are found before the cylinders, so a cone
+ * meeting the region has its facets withheld from the cylinder search as in analyse_surface).
+ * Normals, areas, facets, welded ids and the helical threads are those of the whole part.
  */
 MeshSurface analyse_surface_near(const geometry::Mesh& mesh, const std::vector<Eigen::AlignedBox3d>& near,
                                  double parallel_angle_deg = 5.0);

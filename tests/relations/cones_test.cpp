@@ -184,6 +184,24 @@ TEST(AnalyseSurfaceCones, AChamferedShaftIsACylinderPlusACone) {
     EXPECT_FALSE(surface.cylinder_of[t] >= 0 && surface.cone_of[t] >= 0) << t;
 }
 
+// analyse_surface_near (the contact search) seeds cones where another part is and grows them over
+// the whole part: a box touching one side of the chamfer finds the whole cone, a box at the
+// shaft's other end none; the cylinder is the whole part's either way.
+TEST(AnalyseSurfaceCones, NearAnotherPartTheConeIsFoundWholeFarFromItNone) {
+  const geometry::Mesh shaft = datasets::revolved({{3.0, 0.0}, {4.0, 1.0}, {4.0, 20.0}}, 32);
+  const MeshSurface whole = analyse_surface(shaft);
+  ASSERT_EQ(whole.cones.size(), 1U);
+  const MeshSurface near = analyse_surface_near(shaft, {Eigen::AlignedBox3d(Vector3d(3.4, -0.5, 0.2), Vector3d(5, 0.5, 0.8))});
+  ASSERT_EQ(near.cones.size(), 1U);
+  EXPECT_EQ(near.cones[0].triangles, whole.cones[0].triangles);
+  EXPECT_EQ(near.cones[0].apex, whole.cones[0].apex);
+  EXPECT_EQ(near.cone_of, whole.cone_of);
+  const MeshSurface far = analyse_surface_near(shaft, {Eigen::AlignedBox3d(Vector3d(-5, -5, 19.5), Vector3d(5, 5, 21))});
+  EXPECT_TRUE(far.cones.empty());
+  ASSERT_EQ(far.cylinders.size(), 1U);
+  EXPECT_EQ(far.cylinders[0].triangles, whole.cylinders[0].triangles);
+}
+
 TEST(AnalyseSurfaceCones, PlanesCylindersAndPrismsMakeNoCone) {
   EXPECT_TRUE(analyse_surface(testing::box(0, 0, 0, 1, 2, 3)).cones.empty());
   EXPECT_TRUE(analyse_surface(geometry::cylinder(5.0, 0.0, 10.0, 48)).cones.empty());
