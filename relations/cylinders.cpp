@@ -280,6 +280,27 @@ void add_arc(Intervals& arcs, double a, double b) {
   }
 }
 
+/// Per-facet visit marks of the growths: each growth stamps its visits with its own number, so it
+/// costs its own facets, not the part's facet count (a finely tessellated sphere has a failed seed
+/// at every joint, issue 12, scale).
+class VisitStamps {
+ public:
+  explicit VisitStamps(std::size_t facets) : mark_(facets, 0) {}
+  /// Starts the next growth.
+  void next() { ++stamp_; }
+  /// Whether facet f was visited in this growth already; marks it visited.
+  bool visited(int f) {
+    unsigned& mark = mark_[static_cast<std::size_t>(f)];
+    const bool seen = mark == stamp_;
+    mark = stamp_;
+    return seen;
+  }
+
+ private:
+  std::vector<unsigned> mark_;
+  unsigned stamp_ = 0;
+};
+
 /// A cylinder hypothesis: axis through `origin` along `d`, circle in the (e1, e2) plane.
 struct Model {
   Vec3 origin, d, e1, e2;
@@ -303,7 +324,7 @@ class CylinderFinder {
                  std::vector<bool> taken)
       : mesh_(mesh), facets_(facets), sin_tilt_(std::sin(std::min(parallel_angle, kMaxTilt))), cos_tol_(std::cos(parallel_angle)),
         in_scope_(std::move(in_scope)), assigned_(std::move(taken)), failed_(facets.facets.size(), false),
-        visit_mark_(facets.facets.size(), 0) {}
+        visits_(facets.facets.size()) {}
 
   std::vector<CylinderSurface> run() {
     std::vector<CylinderSurface> out;
@@ -535,17 +556,10 @@ class CylinderFinder {
 
   /// Breadth-first growth over curved joints from the seeds, keeping facets that fit the model
   /// (`scoped`: only facets in the scope; a fitting facet beyond it sets truncated_).
-  /// Visits are stamped with a per-call number, so a call costs its own growth, not the part's
-  /// facet count: a finely tessellated sphere has a failed seed at every joint (issue 12, scale).
   [[nodiscard]] std::vector<int> grow(const std::vector<int>& seeds, const Model& m, bool scoped) {
     std::vector<int> members;
-    ++stamp_;
-    auto visited = [&](int f) -> bool {
-      unsigned& mark = visit_mark_[static_cast<std::size_t>(f)];
-      const bool seen = mark == stamp_;
-      mark = stamp_;
-      return seen;
-    };
+    visits_.next();
+    auto visited = [&](int f) { return visits_.visited(f); };
     std::deque<int> queue;
     for (int s : seeds) {
       if (!fits(s, m)) continue;
@@ -753,8 +767,7 @@ class CylinderFinder {
   bool undecided_ = false;      ///< the last scoped attempt needs judging over the whole part
   std::vector<bool> assigned_;
   std::vector<bool> failed_;  ///< per facet: member of a grown region that made no cylinder
-  std::vector<unsigned> visit_mark_;  ///< per facet: the grow() call that last visited it
-  unsigned stamp_ = 0;
+  VisitStamps visits_;
 };
 
 // ---- cones -------------------------------------------------------------------------------------
@@ -793,7 +806,7 @@ class ConeFinder {
   /// `in_scope`: per facet, whether a seed may use it (all, or the facets near another part).
   ConeFinder(const geometry::Mesh& mesh, const Facets& facets, const std::vector<char>& in_scope)
       : mesh_(mesh), facets_(facets), in_scope_(in_scope), assigned_(facets.facets.size(), false),
-        failed_(facets.facets.size(), false), visit_mark_(facets.facets.size(), 0) {}
+        failed_(facets.facets.size(), false), visits_(facets.facets.size()) {}
 
   std::vector<ConeSurface> run() {
     std::vector<ConeSurface> out;
@@ -931,13 +944,8 @@ class ConeFinder {
   /// Breadth-first growth over curved joints from the seeds that fit, keeping facets that fit.
   [[nodiscard]] std::vector<int> grow(const std::vector<int>& seeds, const ConeModel& m) {
     std::vector<int> members;
-    ++stamp_;
-    auto visited = [&](int f) -> bool {
-      unsigned& mark = visit_mark_[static_cast<std::size_t>(f)];
-      const bool seen = mark == stamp_;
-      mark = stamp_;
-      return seen;
-    };
+    visits_.next();
+    auto visited = [&](int f) { return visits_.visited(f); };
     std::deque<int> queue;
     for (int s : seeds)
       if (!visited(s) && fits(s, m)) queue.push_back(s);
@@ -977,8 +985,7 @@ class ConeFinder {
   std::vector<bool> assigned_;
   std::vector<bool> failed_;          ///< per facet: member of a grown region that made no cone
   mutable std::vector<double> angles_;  ///< fits()' scratch: one allocation per search, not per test
-  std::vector<unsigned> visit_mark_;  ///< per facet: the grow() call that last visited it
-  unsigned stamp_ = 0;
+  VisitStamps visits_;
 };
 
 /// A frame about an axis for angles and axial coordinates.
