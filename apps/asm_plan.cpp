@@ -56,7 +56,7 @@ int run_plan(PlanRun& o) {
   relations::RelationSet relations = relations::analyze(assembly, {});
   const bool root = parallel::is_root();  // under mpirun every rank computes, the root reports and writes
   if (root) std::cerr << "asm-plan: relations: " << relations.contacts.size() << " ordered contacts\n";
-  const motion::Cell cell = cell_on_root(o.cell, assembly);
+  const motion::Cell cell = cell_on_root(o.cell, assembly, relations);
   o.motion.progress = [](std::size_t done, std::size_t total, double seconds) {
     if (done % std::max<std::size_t>(1, total / 20) != 0 && done != total) return;
     std::fprintf(stderr, "asm-plan: motion: %zu/%zu plans, %.1f s, about %.0f s left\n", done, total, seconds,

@@ -236,8 +236,8 @@ geometry::Assembly load_assembly_on_root(const std::filesystem::path& input, con
   return decode_assembly(parallel::from_root([&] { return encode_assembly(geometry::load_assembly(input, options)); }));
 }
 
-motion::Cell cell_on_root(const std::string& file, const geometry::Assembly& assembly) {
-  if (file.empty()) return motion::default_cell(assembly);
+motion::Cell cell_on_root(const std::string& file, const geometry::Assembly& assembly, const relations::RelationSet& relations) {
+  if (file.empty()) return motion::default_cell(assembly, relations);
   return decode_cell(parallel::from_root([&] { return encode_cell(motion::read_cell(file, assembly)); }));
 }
 

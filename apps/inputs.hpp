@@ -38,7 +38,7 @@ double motion_eps_c(const relations::RelationSet& relations, const std::string& 
 geometry::Assembly load_assembly_on_root(const std::filesystem::path& input, const geometry::LoadOptions& options);
 
 /// motion::read_cell of `file` on rank 0, or, when `file` is empty, the default cell of the
-/// assembly (computed on every rank: no file). apps/input_product.cpp.
-motion::Cell cell_on_root(const std::string& file, const geometry::Assembly& assembly);
+/// assembly and its relations (computed on every rank: no file). apps/input_product.cpp.
+motion::Cell cell_on_root(const std::string& file, const geometry::Assembly& assembly, const relations::RelationSet& relations);
 
 }  // namespace asmplan::cli

@@ -52,7 +52,7 @@ MotionInputs read_motion_inputs(const std::string& input, const std::optional<st
   relations::RelationSet relations = read_relations_on_root(relations_file);
   const double eps_c = apply_relations(relations, relations_file, assembly);
   check_part_order(relations, assembly, relations_file);
-  motion::Cell cell = cell_on_root(cell_file, assembly);
+  motion::Cell cell = cell_on_root(cell_file, assembly, relations);
   return {std::move(assembly), std::move(relations), std::move(cell), eps_c};
 }
 

@@ -173,9 +173,13 @@ int run_grasps(const GraspsOptions& o) {
   geometry::Assembly assembly = load_assembly_on_root(o.input, geometry::LoadOptions{o.unit, {}});
   motion::ProductGraspOptions options;
   options.placements = o.placements;
-  if (!o.relations.empty()) options.eps_c = apply_relations(read_relations_on_root(o.relations), o.relations, assembly);
+  relations::RelationSet relations;  // without --relations: no removal data, parts lie as inserted along -z
+  if (!o.relations.empty()) {
+    relations = read_relations_on_root(o.relations);
+    options.eps_c = apply_relations(relations, o.relations, assembly);
+  }
   const std::vector<std::size_t> parts = selected_parts(assembly, o.parts);
-  const motion::Cell cell = cell_on_root(o.cell, assembly);
+  const motion::Cell cell = cell_on_root(o.cell, assembly, relations);
 
   const ProductGrasps grasps = motion::product_grasps(assembly, cell, parts, options);
   if (!parallel::is_root()) return 0;  // under mpirun every rank checks its share, the root writes

@@ -90,7 +90,7 @@ motion::PlanningProblem task_problem(const PlanOptions& o, const geometry::Assem
   const double eps_c = motion_eps_c(relations, o.input);
   const motion::AssemblyTaskOptions assembly_options = motion::subassembly_task_options(relations, moving, with, eps_c);
   if (o.task == "assembly") return motion::assembly_task(assembly, moving, present, assembly_options, world);
-  const motion::Cell cell = motion::default_cell(assembly);
+  const motion::Cell cell = motion::default_cell(assembly, relations);
   const motion::Grasp grasp = chosen_grasp(o, assembly.parts[static_cast<std::size_t>(moving)], cell);
   motion::ToolTaskOptions tool_options;
   tool_options.eps_c = eps_c;

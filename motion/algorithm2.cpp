@@ -144,8 +144,9 @@ GraspClass picked_from_above(const std::vector<GraspClass>& classes, const PartM
 
 /// Per part, its usable grasp classes at any placement: the parts its grasps hit in the complete
 /// product, minimal sets only, each represented by picked_from_above. A grasp that is infeasible in the part's tray (SPEC 5.8: the arm
-/// reaches the grasp at pick), hits the part itself or a cell body, or is out of reach at the
-/// placement is no grasp at all. `why[k]` says why part k has no class ("" when it has one).
+/// reaches the grasp at pick), hits the part itself, a cell body or the base part (in every
+/// subassembly, SPEC 4.1), or is out of reach at the placement is no grasp at all. `why[k]` says
+/// why part k has no class ("" when it has one).
 std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& assembly, const relations::RelationSet& relations,
                                                    const Cell& cell, const ProductGrasps& grasps, std::vector<std::string>& why) {
   const std::size_t n = assembly.parts.size();
@@ -153,20 +154,24 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
   for (std::size_t i = 0; i < n; ++i) index[assembly.parts[i].name] = static_cast<int>(i);
   std::vector<std::vector<GraspClass>> out(n);
   why.assign(n, "");
+  const auto base = static_cast<int>(assembly.base_index());
   for (const PartGrasps& pg : grasps.parts) {
     std::vector<GraspClass> classes;
     TrayFailures tray;  // of the grasps usable at a placement
+    std::set<std::size_t> base_hits;  // grasps meeting the base at a placement (for the reason)
     for (std::size_t c = 1; c < pg.feasibility.size(); ++c)  // context 0 is "pick"
       for (std::size_t g = 0; g < pg.feasibility[c].size(); ++g) {
         const Feasibility& f = pg.feasibility[c][g];
         if (f.hits_part || f.unreachable) continue;
         PartMask mask(words_for(n), 0);
-        bool only_parts = true;
+        bool only_parts = true, hits_base = false;
         for (const std::string& body : f.obstacles) {
           const auto it = index.find(body);
-          only_parts = only_parts && it != index.end();
+          hits_base = hits_base || (it != index.end() && it->second == base);
+          only_parts = only_parts && it != index.end() && it->second != base;
           if (it != index.end()) set_bit(mask, it->second);
         }
+        if (hits_base) base_hits.insert(g);
         if (!only_parts) continue;
         const Feasibility& in_tray = pg.feasibility[0][g];
         if (!in_tray.feasible()) {
@@ -187,7 +192,12 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
       for (const GraspClass& member : classes)
         if (member.blockers == c.blockers && member.grasp.T_AG.matrix() == c.grasp.T_AG.matrix())
           c.placements.push_back(member.detail.placement);
-    if (out[pg.part].empty()) why[pg.part] = tray.grasps.empty() ? "no grasp usable at any placement" : tray.reason();
+    if (out[pg.part].empty() && tray.grasps.empty())
+      why[pg.part] = base_hits.empty() ? "no grasp usable at any placement"
+                                       : "no grasp usable at any placement (" + std::to_string(base_hits.size()) + " of " +
+                                             std::to_string(pg.candidates.size()) + " hit the base part '" +
+                                             assembly.parts[static_cast<std::size_t>(base)].name + "', present in every subassembly)";
+    else if (out[pg.part].empty()) why[pg.part] = tray.reason();
   }
   return out;
 }

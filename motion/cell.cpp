@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geometry/primitives.hpp"
+#include "motion/algorithm2.hpp"
 #include "motion/grasps.hpp"
 #include "motion/placements.hpp"
 #include "motion/scenes.hpp"
@@ -22,19 +23,25 @@ using Eigen::Vector3d;
 constexpr double kFixtureHeight = 60.0;
 /// Fixture footprint: half the base part's smaller side, within these bounds.
 constexpr double kFixtureMin = 30.0, kFixtureMax = 150.0;
-/// Pocket clearance around a part: a 10 mm finger fits beside it with room to spare.
+/// Pocket clearance around a part taken by the screwdriver: it comes down along the fastener's
+/// axis, nothing of it beside the part; 15 mm leaves room to lift the part out by hand.
 constexpr double kPocketClearance = 15.0;
-/// Pocket clearance around a low part, one that rises less above the pocket's rim than the pads
-/// reach past a contact axis at the deepest of GraspOptions::depths (20 - 12 = 8 mm by default):
-/// every grasp of it has its pads reaching below the rim (a fingertip grasp ends them
-/// tip_clearance above the floor, motion/grasps.hpp), so the open finger, open_clearance (10 mm)
-/// off the part and 10 mm thick, fits beside it with 5 mm to spare.
-constexpr double kLowPartPocketClearance = 25.0;
+/// Spare room beyond the open finger's outer face (finger_room).
+constexpr double kFingerSpare = 5.0;
 
-/// How far the pads reach past a contact axis at the deepest listed depth (kLowPartPocketClearance).
-double pads_past_contact(double pad_length) {
-  const std::vector<double>& depths = GraspOptions{}.depths;
-  return 0.5 * pad_length - (depths.empty() ? 0.0 : *std::max_element(depths.begin(), depths.end()));
+/**
+ * Pocket clearance around a part taken by the gripper: the open finger, open_clearance off the
+ * part and finger_thickness thick, beside it with kFingerSpare to spare (25 mm by default), on
+ * every side and between the parts of a group. Why for every gripped part: whether a grasp's
+ * pads end below the rim depends on where its contact axis lies, not on how high the part rises
+ * (a ring standing in its tray, step/fixture's shaft collar, rises 12.6 mm above the rim and its
+ * only top-down contact axis, a horizontal diameter, is 3.6 mm above it; a round nut rising 8 mm
+ * above the rim, realcad/cosmetic_thread, has its contact axes within 8 mm of the rim), and a cell
+ * designer gives every gripped part's pocket room for the fingers rather than guess which grasp
+ * the planner will use.
+ */
+double finger_room(const GripperSpec& gripper) {
+  return GraspOptions{}.open_clearance + gripper.finger_thickness + kFingerSpare;
 }
 /// Pocket depth: this fraction of the part's height, within these bounds.
 constexpr double kPocketDepthFraction = 0.3, kPocketDepthMin = 5.0, kPocketDepthMax = 20.0;
@@ -111,17 +118,48 @@ const Grasp& drive_pose(const geometry::Assembly& assembly, std::size_t part, co
   return poses.front();
 }
 
+/// The direction part k moves in on its way into the complete product (A): against the first of
+/// its removal directions free from every other part (removal_direction); -z without removal data.
+Vector3d insertion_direction(const geometry::Assembly& assembly, const relations::RelationSet& relations, std::size_t part) {
+  std::vector<int> others;
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
+    if (i != part) others.push_back(static_cast<int>(i));
+  return -removal_direction(relations, static_cast<int>(part), others).normalized();
+}
+
+/**
+ * How a part the gripper takes lies in its tray: as assembled, unless one of its stable resting
+ * poses (resting_poses, SPEC 5.3's faces of the convex hull) has its down direction closer to
+ * the part's insertion direction than the assembled down, -z; then on the closest such pose (the
+ * most stable of equally close ones). Picked from above and put in moving along its insertion
+ * direction, it is then taken from the side it is pushed from, so a grasp free in the tray is
+ * free at the assembled pose too: a round nut screwed up onto a stud from below lies upside down
+ * (its grasps from above in the tray come from below in A, where the stud's head is not in the
+ * way); a shaft collar, slid sideways onto its shaft, lies on the face that goes against the
+ * shoulder, held across its rim with the fingertips short of that face, not across the faces the
+ * shaft passes through. A part put in from above, as most are, lies as assembled.
+ */
+Eigen::Matrix3d gripped_rotation(const geometry::Part& part, const Vector3d& insertion) {
+  const Vector3d assembled_down = -Vector3d::UnitZ();
+  constexpr double kTie = 1e-9;  // a pose must be closer than this to count as closer
+  Vector3d down = assembled_down;
+  for (const RestingPose& p : resting_poses(part.mesh, part.mass.center_of_mass))
+    if (p.down_A.dot(insertion) > down.dot(insertion) + kTie) down = p.down_A;
+  if (down == assembled_down) return Eigen::Matrix3d::Identity();
+  return Eigen::Quaterniond::FromTwoVectors(down, assembled_down).toRotationMatrix();
+}
+
 /**
  * The orientation a part lies in its tray, as a rotation of its assembled frame A (SPEC 5.1 leaves
  * the resting pose to the cell). Fasteners stand with the face they are driven from up, their
  * screwdriver approach (SPEC 5.2) pointing down, as a fastener tray holds them whatever way the
  * CAD model points: a bolt lying on its side in a pocket cannot be taken along its axis (the
  * screwdriver would meet the tray wall and the table), and a product exported with y or x up has
- * every bolt lying. Other parts lie as assembled, so a gripper's grasps there are the ones the
- * assembled product shows.
+ * every bolt lying. Other parts lie as gripped_rotation says.
  */
-Eigen::Matrix3d tray_rotation(const geometry::Assembly& assembly, std::size_t part) {
-  if (tool_for(assembly.parts[part].label) != Tool::screwdriver) return Eigen::Matrix3d::Identity();
+Eigen::Matrix3d tray_rotation(const geometry::Assembly& assembly, const relations::RelationSet& relations, std::size_t part) {
+  if (tool_for(assembly.parts[part].label) != Tool::screwdriver)
+    return gripped_rotation(assembly.parts[part], insertion_direction(assembly, relations, part));
   const std::vector<Grasp> poses = screwdriver_poses(assembly.parts[part]);
   if (poses.empty()) return Eigen::Matrix3d::Identity();
   const Vector3d approach = drive_pose(assembly, part, poses).T_AG.linear().col(2);  // TCP z: into the part
@@ -138,12 +176,21 @@ Eigen::AlignedBox3d rotated_box(const geometry::Part& part, const Eigen::Matrix3
   return box;
 }
 
-/// A tray for `members` (identical parts) in a grid, each resting as tray_rotation says;
-/// `pad_length` the gripper's (kLowPartPocketClearance).
-Tray grid_tray(const geometry::Assembly& assembly, const std::vector<std::size_t>& members, double pad_length) {
+/// A tray for `members` (identical parts) in a grid, each resting as tray_rotation says (the
+/// group's collars go in from opposite sides, so each lies on its own face), the pocket's
+/// clearance around and between them kPocketClearance or finger_room (`gripper`), its cells as
+/// large as the largest member's box.
+Tray grid_tray(const geometry::Assembly& assembly, const relations::RelationSet& relations, const std::vector<std::size_t>& members,
+               const GripperSpec& gripper) {
   const geometry::Part& first = assembly.parts[members.front()];
-  const Eigen::Matrix3d R = tray_rotation(assembly, members.front());
-  const Vector3d size = rotated_box(first, R).sizes();
+  std::vector<Eigen::Matrix3d> rotations;
+  std::vector<Eigen::AlignedBox3d> boxes;
+  Vector3d size = Vector3d::Zero();
+  for (std::size_t member : members) {
+    rotations.push_back(tray_rotation(assembly, relations, member));
+    boxes.push_back(rotated_box(assembly.parts[member], rotations.back()));
+    size = size.cwiseMax(boxes.back().sizes());
+  }
   const auto columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(members.size()))));
   const auto rows = static_cast<int>((members.size() + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
   Tray tray;
@@ -151,24 +198,18 @@ Tray grid_tray(const geometry::Assembly& assembly, const std::vector<std::size_t
   tray.wall = kTrayWall;
   tray.floor = kTrayFloor;
   const double depth = std::clamp(kPocketDepthFraction * size.z(), kPocketDepthMin, kPocketDepthMax);
-  const double clearance = size.z() - depth < pads_past_contact(pad_length) ? kLowPartPocketClearance : kPocketClearance;
-  // Between two parts of a group the open finger of a grasp on one stands beside the other, which
-  // rises above the rim as high as the grasped one: it needs the low part's room whatever the height.
-  const bool gripped = tool_for(first.label) == Tool::gripper && members.size() > 1;
-  const double between = gripped ? std::max(clearance, kLowPartPocketClearance) : clearance;
-  const double pitch_x = size.x() + between, pitch_y = size.y() + between;
-  tray.pocket = Vector3d(columns * pitch_x - between + 2.0 * clearance, rows * pitch_y - between + 2.0 * clearance, depth);
+  const double clearance = tool_for(first.label) == Tool::gripper ? finger_room(gripper) : kPocketClearance;
+  const double pitch_x = size.x() + clearance, pitch_y = size.y() + clearance;
+  tray.pocket = Vector3d(columns * pitch_x + clearance, rows * pitch_y + clearance, depth);
   for (std::size_t k = 0; k < members.size(); ++k) {
-    const geometry::Part& part = assembly.parts[members[k]];
     const auto column = static_cast<int>(k % static_cast<std::size_t>(columns));
     const auto row = static_cast<int>(k / static_cast<std::size_t>(columns));
     const Vector3d slot(-0.5 * tray.pocket.x() + clearance + column * pitch_x + 0.5 * size.x(),
                         -0.5 * tray.pocket.y() + clearance + row * pitch_y + 0.5 * size.y(), 0.0);
-    const Eigen::AlignedBox3d box = rotated_box(part, R);
-    const Vector3d bottom_centre(box.center().x(), box.center().y(), box.min().z());
+    const Vector3d bottom_centre(boxes[k].center().x(), boxes[k].center().y(), boxes[k].min().z());
     Isometry3d T_TA = translation(slot - bottom_centre);
-    T_TA.linear() = R;
-    tray.parts.push_back({part.name, T_TA});
+    T_TA.linear() = rotations[k];
+    tray.parts.push_back({assembly.parts[members[k]].name, T_TA});
   }
   return tray;
 }
@@ -189,7 +230,7 @@ int Cell::tray_of(const std::string& part, Isometry3d* T_TA) const {
   return -1;
 }
 
-Cell default_cell(const geometry::Assembly& assembly) {
+Cell default_cell(const geometry::Assembly& assembly, const relations::RelationSet& relations) {
   Cell cell;
   const geometry::Part& base = assembly.parts[assembly.base_index()];
   const double side = std::clamp(0.5 * std::min(base.bbox.sizes().x(), base.bbox.sizes().y()), kFixtureMin, kFixtureMax);
@@ -209,7 +250,7 @@ Cell default_cell(const geometry::Assembly& assembly) {
     if (group == groups.end()) groups.push_back({p});
     else group->push_back(p);
   }
-  for (const auto& g : groups) cell.trays.push_back(grid_tray(assembly, g, cell.gripper.pad_length));
+  for (const auto& g : groups) cell.trays.push_back(grid_tray(assembly, relations, g, cell.gripper));
 
   // An arc of the ring centred on -y (the arm's side); the ring grows when the arc would close.
   double widest = 0.0, arc = 0.0;
@@ -238,6 +279,11 @@ Cell default_cell(const geometry::Assembly& assembly) {
   cell.table.size = Vector3d(footprint.sizes().x() + 2.0 * kTableMargin, footprint.sizes().y() + 2.0 * kTableMargin,
                              kTableThickness);
   return cell;
+}
+
+Cell default_cell(const geometry::Assembly& assembly) {
+  static const relations::RelationSet no_removal_data;
+  return default_cell(assembly, no_removal_data);
 }
 
 std::vector<StaticBody> cell_bodies(const Cell& cell) {

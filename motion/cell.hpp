@@ -17,6 +17,7 @@
 #include "motion/arm.hpp"
 #include "motion/collision_world.hpp"
 #include "motion/tools.hpp"
+#include "relations/relation_set.hpp"
 
 namespace asmplan::motion {
 
@@ -81,13 +82,18 @@ Cell read_cell(const std::filesystem::path& file, const geometry::Assembly& asse
 /**
  * The default cell of a product (SPEC 5.1): the fixture at the origin (its top 60 mm above the
  * table, its footprint half the base part's, 30..150 mm), one tray per part or per group of
- * identical parts (same mesh up to a translation, laid out in a grid), each pocket 15 mm wider
- * than its parts on every side (25 mm for parts rising less than 8 mm above the rim, so that the
- * open fingers of a fingertip grasp fit beside them) and 30 % of their height deep (5..20 mm), the parts in their
- * assembled orientation; the trays on an arc of a ring about the fixture whose radius clears the
+ * identical parts (same mesh up to a translation, laid out in a grid), each pocket wider than
+ * its parts on every side and between them by room for the gripper's open finger (25 mm by
+ * default) when the gripper takes them, else by 15 mm, and 30 % of their height deep (5..20 mm), fasteners
+ * with their screwdriver approach down, other parts as below; the trays on an arc of a ring about the fixture whose radius clears the
  * product by 60 mm, centred on the arm's side; the arm (the Panda) beside the fixture behind the
- * ring's middle tray, facing the fixture; a table under all of it. Deterministic.
+ * ring's middle tray, facing the fixture; a table under all of it. Deterministic. A part the
+ * gripper takes lies as assembled, or on the stable resting pose whose down direction is closest
+ * to the way it is inserted into the complete product (`relations`' removal directions; without
+ * them, -z) when that is closer than the assembled -z (docs/formats.md).
  */
+Cell default_cell(const geometry::Assembly& assembly, const relations::RelationSet& relations);
+/// The default cell without removal data: every part taken as inserted along -z.
 Cell default_cell(const geometry::Assembly& assembly);
 
 /// The cell as asmplan.cell JSON text (every field explicit), so that a default cell can be

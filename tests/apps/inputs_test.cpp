@@ -96,7 +96,8 @@ TEST_F(RootInputFiles, ACellWithADhArmArrivesAsRead) {
   const fs::path file = input("cell.json", cell.dump(1));
 
   const motion::Cell direct = motion::read_cell(file, chainsaw);
-  const motion::Cell broadcast = cli::cell_on_root(file.string(), chainsaw);
+  const relations::RelationSet no_relations;
+  const motion::Cell broadcast = cli::cell_on_root(file.string(), chainsaw, no_relations);
   EXPECT_EQ(motion::cell_json(broadcast), motion::cell_json(direct));
   ASSERT_EQ(broadcast.arm.model, motion::ArmDescription::Model::dh);
   ASSERT_EQ(broadcast.arm.dh.size(), 7U);
@@ -116,7 +117,7 @@ TEST_F(RootInputFiles, ACellWithADhArmArrivesAsRead) {
       EXPECT_TRUE(same_dense(broadcast.trays[t].parts[p].T_TA.matrix(), direct.trays[t].parts[p].T_TA.matrix())) << t;
   }
   // No file: the default cell, computed from the product on every rank.
-  EXPECT_EQ(motion::cell_json(cli::cell_on_root("", chainsaw)), motion::cell_json(motion::default_cell(chainsaw)));
+  EXPECT_EQ(motion::cell_json(cli::cell_on_root("", chainsaw, no_relations)), motion::cell_json(motion::default_cell(chainsaw)));
 }
 
 TEST(RootInputs, RelationsArriveAsRead) {

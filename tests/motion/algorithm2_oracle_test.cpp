@@ -52,13 +52,13 @@ TEST(Algorithm2Oracle, TrialsFindTheEnumeratedBestOrderWithThreeObjectives) {
     if (best_order.empty() || sequencing::better_solution(e, best)) best = e, best_order = order;
   } while (std::next_permutation(rest.begin(), rest.end()));
   ASSERT_LE(best.violation, 0.0);
-  // C touches only Q (eq. 3: Q first) and P slides in sideways under C (its removal directions),
-  // but every grasp of P, Q and R that also fits its tray (SPEC 5.8) meets the cap once it is in
-  // place: their grasp classes are blocked by C alone, so C comes last, after the 3! orders of P, Q, R.
-  for (int k : {1, 2, 4}) {
-    ASSERT_EQ(r.grasps[static_cast<std::size_t>(k)].size(), 1u) << k;
-    EXPECT_EQ(r.grasps[static_cast<std::size_t>(k)].front().blockers, (relations::PartMask{1u << 3})) << k;
-  }
+  // C touches only Q (eq. 3: Q first) and P slides in sideways under C (its removal directions).
+  // P is taken from above, where the cap meets the fingers once it is in place, or from the side
+  // by a tilted grasp whose palm (170 mm across the closing direction) spans the post Q: every
+  // grasp class of P is blocked by C or by Q, and Q precedes C, so P precedes C. With P, Q and R
+  // in, C comes last: the 3! orders of P, Q, R.
+  ASSERT_FALSE(r.grasps[1].empty());
+  for (const GraspClass& g : r.grasps[1]) EXPECT_NE(g.blockers[0] & ((1u << 3) | (1u << 2)), 0u);
   EXPECT_EQ(available, 6);
 
   sequencing::TrialOptions trials;

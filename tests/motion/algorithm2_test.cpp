@@ -268,6 +268,34 @@ TEST(Algorithm2, ANutWithAModelledHelicalThreadIsPlacedWhereItsThreadEngages) {
   EXPECT_TRUE(testing::placeable(r.motion, 1, {0})) << r.motion.reasons[1];
 }
 
+TEST(Algorithm2, ARoundNutScrewedUpOntoAStudLiesUpsideDownInItsTrayAndIsPlaced) {
+  // realcad/cosmetic_thread: a round nut (labelled graspable: the gripper takes it), r 6.8..12,
+  // z 27..40, screwed up from below against the head (z 40..48) of a stud standing on z = 0. As
+  // assembled it rose 8 mm above its 5 mm pocket, its pocket kept 15 mm beside it and every grasp
+  // met the tray or the table; lying as assembled, its grasps from above in the tray came down
+  // past the head at the assembled pose. Now its pocket leaves the open fingers room (25 mm) and
+  // it lies upside down, its insertion direction +z down: the grasps from above in the tray come
+  // from below in A, where the stud points up with its head on the fixture (placement 1, turned
+  // over), so the one order, stud then nut, is available.
+  const geometry::Assembly a =
+      geometry::load_assembly(std::filesystem::path(ASMPLAN_BINARY_DIR) / "datasets" / "realcad" / "cosmetic_thread" / "assembly.json");
+  relations::RelationSet rs = relations::analyze(a, {});
+  constexpr int stud = 0, nut = 1;
+  ASSERT_GT(removal_direction(rs, nut, {stud}).dot(-Eigen::Vector3d::UnitZ()), 0.999);
+  const Cell cell = default_cell(a, rs);
+  Eigen::Isometry3d T_TA;
+  const Tray& tray = cell.trays[static_cast<std::size_t>(cell.tray_of("B", &T_TA))];
+  EXPECT_NEAR((T_TA.linear() * Eigen::Vector3d::UnitZ()).z(), -1.0, 1e-12);
+  EXPECT_NEAR(tray.pocket.x(), 24.0 + 2 * 25.0, 1e-6);  // the nut's 24 mm across its 48 facets' corners
+  EXPECT_NEAR(tray.pocket.z(), 5.0, 1e-9);
+  const Algorithm2Result r = run_algorithm2(a, rs, cell, testing::quick_options(2));
+  ASSERT_FALSE(r.motion.set_details[nut].empty()) << r.motion.reasons[nut];
+  for (const relations::MotionData::SetDetail& d : r.motion.set_details[nut]) EXPECT_EQ(d.placement, 1);
+  rs.motion = r.motion;
+  const sequencing::AssemblyProblem problem(rs, {sequencing::Feasibility::strict, {sequencing::ObjectiveKind::difficulty}});
+  EXPECT_LE(problem.evaluate({stud, nut}).violation, 0.0);
+}
+
 TEST(Algorithm2, TheTasksUseTheGivenContactToleranceAsEpsC) {
   // SPEC 5.4: eps_c defaults to the relations tolerance (asm-motion data passes it). rho = 15
   // sqrt(3) = 25.98 mm, so the slack is 1 + 0.4534 + eps_c. With eps_c = 0.6 mm (a relations

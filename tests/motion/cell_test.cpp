@@ -91,23 +91,29 @@ TEST(DefaultCell, ChainsawPartsRestInTraysOnARingThatClearsTheProduct) {
   EXPECT_NEAR((cell.arm.T_W_B.linear() * Vector3d::UnitX()).dot(-cell.arm.T_W_B.translation().normalized()), 1.0, 1e-12);
 }
 
-TEST(DefaultCell, IdenticalGrippedPartsShareATrayWithRoomForAnOpenFingerBetweenThem) {
-  // Two 20 x 20 x 40 blocks of one shape on a base: one tray, side by side. They rise 28 mm above
-  // its 12 mm deep pocket, so the walls stay 15 mm off (the pads end above the rim); between
-  // them stands the open finger of a grasp on either (10 mm off the part, 10 mm thick): 25 mm.
+TEST(DefaultCell, GrippedPartsHaveRoomForAnOpenFingerOnEverySideAndBetweenThem) {
+  // Two 20 x 20 x 40 blocks of one shape on a base: one tray, side by side, and a bolt. The
+  // blocks rise 28 mm above their 12 mm deep pocket, yet a grasp low on them ends its pads below
+  // the rim, so the walls stand as far off as a neighbour: the open finger, 10 mm off the part
+  // and 10 mm thick, and 5 mm to spare: 25 mm. The screwdriver comes down along the bolt's axis,
+  // so its pocket keeps 15 mm.
   geometry::Assembly a;
   a.parts = {box_part("base", {-100, -100, -20}, {100, 100, 0}), box_part("block", {-50, -10, 0}, {-30, 10, 40}),
-             box_part("block_2", {30, -10, 0}, {50, 10, 40})};
+             box_part("block_2", {30, -10, 0}, {50, 10, 40}), box_part("bolt", {-3, -3, 0}, {3, 3, 30})};
   a.parts[0].is_base = true;
+  a.parts[3].label = geometry::TaskLabel::bolt;
   const Cell cell = default_cell(a);
   const int t = cell.tray_of("block");
   ASSERT_GE(t, 0);
   ASSERT_EQ(t, cell.tray_of("block_2"));
   const Tray& tray = cell.trays[static_cast<std::size_t>(t)];
   EXPECT_NEAR(tray.pocket.z(), 12.0, 1e-9);
-  EXPECT_NEAR(tray.pocket.x(), 15 + 20 + 25 + 20 + 15, 1e-9);
-  EXPECT_NEAR(tray.pocket.y(), 15 + 20 + 15, 1e-9);
+  EXPECT_NEAR(tray.pocket.x(), 25 + 20 + 25 + 20 + 25, 1e-9);
+  EXPECT_NEAR(tray.pocket.y(), 25 + 20 + 25, 1e-9);
   EXPECT_NEAR(std::abs(tray.parts[1].T_TA.translation().x() - tray.parts[0].T_TA.translation().x() + 80.0), 45.0, 1e-9);
+  const Tray& bolts = cell.trays[static_cast<std::size_t>(cell.tray_of("bolt"))];
+  EXPECT_NEAR(bolts.pocket.x(), 15 + 6 + 15, 1e-9);
+  EXPECT_NEAR(bolts.pocket.y(), 15 + 6 + 15, 1e-9);
 }
 
 TEST(DefaultCell, TrayMeshIsAClosedSolidWithItsPocketOpen) {

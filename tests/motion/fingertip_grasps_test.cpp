@@ -160,10 +160,9 @@ TEST(FingertipGrasps, AThickBlockKeepsItsGrasps) {
 }
 
 TEST(FingertipGrasps, TheDefaultCellLeavesTheOpenFingersRoomBesideALowPart) {
-  // The default trays (motion/cell.cpp): a part rising less than 8 mm above its pocket's rim (half
-  // a pad past the deepest listed depth, 20 - 12) gets 25 mm beside it (open finger: 10 mm off,
-  // 10 mm thick, 5 to spare); a taller one keeps 15 mm. The 3 mm plate's pocket is 5 mm deep (the
-  // minimum), the 40 mm block's 12 mm (30 %): it rises 28 mm above the rim.
+  // The default trays (motion/cell.cpp): every gripped part gets 25 mm beside it (open finger:
+  // 10 mm off, 10 mm thick, 5 to spare), a low one as a tall one. The 3 mm plate's pocket is 5 mm
+  // deep (the minimum), the 40 mm block's 12 mm (30 %): it rises 28 mm above the rim.
   geometry::Assembly assembly;
   assembly.parts = {box_part("base", {-80, -80, -20}, {80, 80, 0}), box_part("plate", {-50, -30, 0}, {50, 30, 3}),
                     box_part("block", {-10, -10, 3}, {10, 10, 43})};
@@ -174,7 +173,7 @@ TEST(FingertipGrasps, TheDefaultCellLeavesTheOpenFingersRoomBesideALowPart) {
   EXPECT_NEAR(plate.pocket.y(), 60 + 2 * 25.0, 1e-9);
   EXPECT_NEAR(plate.pocket.z(), 5.0, 1e-9);
   const Tray& block = cell.trays[static_cast<std::size_t>(cell.tray_of("block"))];
-  EXPECT_NEAR(block.pocket.x(), 20 + 2 * 15.0, 1e-9);
+  EXPECT_NEAR(block.pocket.x(), 20 + 2 * 25.0, 1e-9);
   EXPECT_NEAR(block.pocket.z(), 12.0, 1e-9);
   // In that tray the plate is taken by its fingertips (reach aside: the arm is not asked here).
   const std::vector<StaticBody> bodies = cell_bodies(cell);
