@@ -296,6 +296,54 @@ TEST(Algorithm2, ARoundNutScrewedUpOntoAStudLiesUpsideDownInItsTrayAndIsPlaced) 
   EXPECT_LE(problem.evaluate({stud, nut}).violation, 0.0);
 }
 
+/// A mesh built along z turned so that its z axis points along +x, then moved by `shift`.
+geometry::Mesh along_x(geometry::Mesh mesh, const Eigen::Vector3d& shift) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (Eigen::Vector3d& v : mesh.vertices) v = R * v + shift;
+  return mesh;
+}
+
+geometry::Part part_of(const std::string& name, geometry::Mesh mesh) {
+  geometry::Part p;
+  p.name = name;
+  p.mesh = std::move(mesh);
+  p.mass = geometry::mass_properties(p.mesh);
+  p.bbox = geometry::bounding_box(p.mesh);
+  return p;
+}
+
+TEST(Algorithm2, ACollarSlidOntoAShaftLiesOnItsShoulderFaceAndCanBePlacedAfterTheShaft) {
+  // step/fixture's shaft collar, generated: a block B (x 0..20) with a bore r 5 along x at z 20, a
+  // shaft S (r 5, x -40..60) through it, a collar C (r 5..9, 6 wide, x -6..0) on S against B's
+  // face x = 0. Lying as assembled, C stood on its rim and the grasps from above in its tray
+  // closed across its faces, which S passes through: every one met S once S was in, and C
+  // touches S, so no order could place it. C goes in along +x (it leaves along -x): it lies on its
+  // face x = 0 with +x down, and is taken across its rim from above, the fingertips short of that
+  // face; at the assembled pose the fingers come along S from -x, past S's free end. (Only the
+  // collar is asserted: S's own grasp class here is a separate matter, see the report.)
+  geometry::Mesh block = datasets::difference(geometry::box({0, -20, 0}, {20, 20, 40}),
+                                              {along_x(geometry::cylinder(5, -1, 21, 48), {0, 0, 20})});
+  geometry::Assembly a;
+  a.parts = {part_of("B", std::move(block)), part_of("S", along_x(geometry::cylinder(5, -40, 60, 48), {0, 0, 20})),
+             part_of("C", along_x(geometry::tube(5, 9, -6, 0, 48), {0, 0, 20}))};
+  a.parts[0].is_base = true;
+  constexpr int block_part = 0, shaft = 1, collar = 2;
+  relations::RelationSet rs = relations::analyze(a, {});
+  ASSERT_LT(removal_direction(rs, collar, {block_part, shaft}).x(), -0.999);
+  const Cell cell = default_cell(a, rs);
+  Eigen::Isometry3d T_TA;
+  ASSERT_GE(cell.tray_of("C", &T_TA), 0);
+  EXPECT_NEAR((T_TA.linear() * Eigen::Vector3d::UnitX()).z(), -1.0, 1e-12);
+  const Algorithm2Result r = run_algorithm2(a, rs, cell, testing::quick_options(2));
+  EXPECT_TRUE(testing::placeable(r.motion, collar, {block_part, shaft})) << r.motion.reasons[collar];
+  // The defect, without removal data (every part taken as put in from above): C stands on its
+  // rim, and no motion set of it allows S in place.
+  const Cell upright = default_cell(a);
+  ASSERT_GE(upright.tray_of("C", &T_TA), 0);
+  EXPECT_TRUE(T_TA.linear().isIdentity(0.0));
+  EXPECT_FALSE(testing::placeable(run_algorithm2(a, rs, upright, testing::quick_options(2)).motion, collar, {block_part, shaft}));
+}
+
 TEST(Algorithm2, TheTasksUseTheGivenContactToleranceAsEpsC) {
   // SPEC 5.4: eps_c defaults to the relations tolerance (asm-motion data passes it). rho = 15
   // sqrt(3) = 25.98 mm, so the slack is 1 + 0.4534 + eps_c. With eps_c = 0.6 mm (a relations
