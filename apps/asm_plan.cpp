@@ -56,7 +56,7 @@ int run_plan(PlanRun& o) {
   relations::RelationSet relations = relations::analyze(assembly, {});
   const bool root = parallel::is_root();  // under mpirun every rank computes, the root reports and writes
   if (root) std::cerr << "asm-plan: relations: " << relations.contacts.size() << " ordered contacts\n";
-  const motion::Cell cell = cell_on_root(o.cell, assembly);
+  const motion::Cell cell = cell_on_root(o.cell, assembly, relations);
   o.motion.progress = cli::plan_progress_printer("asm-plan: motion: ");
   o.motion.eps_c = motion_eps_c(relations, o.input);
   motion::Algorithm2Result motion = motion::run_algorithm2(assembly, relations, cell, o.motion);
