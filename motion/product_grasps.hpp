@@ -52,7 +52,8 @@ struct ProductGrasps {
 };
 
 /**
- * Candidates (grasp_candidates) of each part in `parts` and check_grasp in every context, the
+ * Candidates (grasp_candidates) of each part in `parts` and check_grasp in every context (in the
+ * tray also at the picking task's start, GraspContext::approach = ToolTaskOptions::approach), the
  * arm's reach through Reachability::continuing_check on the cell's arm (IK seeded along each
  * part's sorted candidates within one context). The product stands on the fixture at T_WX
  * T_X_A of each placement; every part rests in its tray as the cell says. The candidates (one job
