@@ -303,15 +303,6 @@ geometry::Mesh along_x(geometry::Mesh mesh, const Eigen::Vector3d& shift) {
   return mesh;
 }
 
-geometry::Part part_of(const std::string& name, geometry::Mesh mesh) {
-  geometry::Part p;
-  p.name = name;
-  p.mesh = std::move(mesh);
-  p.mass = geometry::mass_properties(p.mesh);
-  p.bbox = geometry::bounding_box(p.mesh);
-  return p;
-}
-
 TEST(Algorithm2, ACollarSlidOntoAShaftLiesOnItsShoulderFaceAndCanBePlacedAfterTheShaft) {
   // step/fixture's shaft collar, generated: a block B (x 0..20) with a bore r 5 along x at z 20, a
   // shaft S (r 5, x -40..60) through it, a collar C (r 5..9, 6 wide, x -6..0) on S against B's
@@ -324,8 +315,8 @@ TEST(Algorithm2, ACollarSlidOntoAShaftLiesOnItsShoulderFaceAndCanBePlacedAfterTh
   geometry::Mesh block = datasets::difference(geometry::box({0, -20, 0}, {20, 20, 40}),
                                               {along_x(geometry::cylinder(5, -1, 21, 48), {0, 0, 20})});
   geometry::Assembly a;
-  a.parts = {part_of("B", std::move(block)), part_of("S", along_x(geometry::cylinder(5, -40, 60, 48), {0, 0, 20})),
-             part_of("C", along_x(geometry::tube(5, 9, -6, 0, 48), {0, 0, 20}))};
+  a.parts = {testing::make_part("B", std::move(block)), testing::make_part("S", along_x(geometry::cylinder(5, -40, 60, 48), {0, 0, 20})),
+             testing::make_part("C", along_x(geometry::tube(5, 9, -6, 0, 48), {0, 0, 20}))};
   a.parts[0].is_base = true;
   constexpr int block_part = 0, shaft = 1, collar = 2;
   relations::RelationSet rs = relations::analyze(a, {});
