@@ -144,8 +144,9 @@ GraspClass picked_from_above(const std::vector<GraspClass>& classes, const PartM
 
 /// Per part, its usable grasp classes at any placement: the parts its grasps hit in the complete
 /// product, minimal sets only, each represented by picked_from_above. A grasp that is infeasible in the part's tray (SPEC 5.8: the arm
-/// reaches the grasp at pick), hits the part itself or a cell body, or is out of reach at the
-/// placement is no grasp at all. `why[k]` says why part k has no class ("" when it has one).
+/// reaches the grasp at pick), hits the part itself, a cell body or the base part (in every
+/// subassembly, SPEC 4.1), or is out of reach at the placement is no grasp at all. `why[k]` says
+/// why part k has no class ("" when it has one).
 std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& assembly, const relations::RelationSet& relations,
                                                    const Cell& cell, const ProductGrasps& grasps, std::vector<std::string>& why) {
   const std::size_t n = assembly.parts.size();
@@ -153,20 +154,24 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
   for (std::size_t i = 0; i < n; ++i) index[assembly.parts[i].name] = static_cast<int>(i);
   std::vector<std::vector<GraspClass>> out(n);
   why.assign(n, "");
+  const auto base = static_cast<int>(assembly.base_index());
   for (const PartGrasps& pg : grasps.parts) {
     std::vector<GraspClass> classes;
     TrayFailures tray;  // of the grasps usable at a placement
+    std::set<std::size_t> base_hits;  // grasps meeting the base at a placement (for the reason)
     for (std::size_t c = 1; c < pg.feasibility.size(); ++c)  // context 0 is "pick"
       for (std::size_t g = 0; g < pg.feasibility[c].size(); ++g) {
         const Feasibility& f = pg.feasibility[c][g];
         if (f.hits_part || f.unreachable) continue;
         PartMask mask(words_for(n), 0);
-        bool only_parts = true;
+        bool only_parts = true, hits_base = false;
         for (const std::string& body : f.obstacles) {
           const auto it = index.find(body);
-          only_parts = only_parts && it != index.end();
+          hits_base = hits_base || (it != index.end() && it->second == base);
+          only_parts = only_parts && it != index.end() && it->second != base;
           if (it != index.end()) set_bit(mask, it->second);
         }
+        if (hits_base) base_hits.insert(g);
         if (!only_parts) continue;
         const Feasibility& in_tray = pg.feasibility[0][g];
         if (!in_tray.feasible()) {
@@ -187,7 +192,12 @@ std::vector<std::vector<GraspClass>> grasp_classes(const geometry::Assembly& ass
       for (const GraspClass& member : classes)
         if (member.blockers == c.blockers && member.grasp.T_AG.matrix() == c.grasp.T_AG.matrix())
           c.placements.push_back(member.detail.placement);
-    if (out[pg.part].empty()) why[pg.part] = tray.grasps.empty() ? "no grasp usable at any placement" : tray.reason();
+    if (out[pg.part].empty() && tray.grasps.empty())
+      why[pg.part] = base_hits.empty() ? "no grasp usable at any placement"
+                                       : "no grasp usable at any placement (" + std::to_string(base_hits.size()) + " of " +
+                                             std::to_string(pg.candidates.size()) + " hit the base part '" +
+                                             assembly.parts[static_cast<std::size_t>(base)].name + "', present in every subassembly)";
+    else if (out[pg.part].empty()) why[pg.part] = tray.reason();
   }
   return out;
 }
@@ -321,6 +331,7 @@ PlannedSubassembly plan_along(const geometry::Assembly& assembly, const Cell& ce
   PlannedSubassembly out;
   out.part = job.part;
   out.with = with;
+  out.insertion = task.insertion;
   std::vector<bool> present(assembly.parts.size(), false);
   for (int i : out.with) present[static_cast<std::size_t>(i)] = true;
   TaskWorld world;
@@ -412,6 +423,7 @@ std::string encode_plan(const PlannedSubassembly& p) {
   out.text(p.planner);
   out.f64(p.us);
   out.f64(p.contact_share);
+  for (Eigen::Index i = 0; i < 3; ++i) out.f64(p.insertion[i]);
   out.text(p.policy);
   out.text(p.policy_file);
   encode_tool_tasks(out, p.transports);
@@ -427,6 +439,7 @@ PlannedSubassembly decode_plan(const std::string& bytes) {
   p.planner = in.text();
   p.us = in.f64();
   p.contact_share = in.f64();
+  for (Eigen::Index i = 0; i < 3; ++i) p.insertion[i] = in.f64();
   p.policy = in.text();
   p.policy_file = in.text();
   p.transports = decode_tool_tasks(in);
@@ -456,6 +469,19 @@ double expected_cost(const geometry::Assembly& assembly, const std::vector<int>&
   return sum;
 }
 
+/// The subsets of part k's context an order can present: every order starts with the base
+/// (SPEC 4.3), so the base itself goes in alone and any other part finds the base in place
+/// whenever it is in the part's context; a subset without it would be planned for no order.
+std::vector<std::uint64_t> reachable_subsets(int k, int base, const std::vector<int>& context) {
+  if (k == base) return {0};
+  const auto at = std::find(context.begin(), context.end(), base);
+  const std::uint64_t needed = at == context.end() ? 0 : std::uint64_t{1} << (at - context.begin());
+  std::vector<std::uint64_t> out;
+  for (std::uint64_t s = 0; s < (std::uint64_t{1} << context.size()); ++s)
+    if ((s & needed) == needed) out.push_back(s);
+  return out;
+}
+
 /// Every part's context and the jobs over them: the (part, subset) plans in (part, subset) order,
 /// then one picking job per part.
 std::vector<Job> context_jobs(const geometry::Assembly& assembly, const relations::RelationSet& relations,
@@ -467,8 +493,8 @@ std::vector<Job> context_jobs(const geometry::Assembly& assembly, const relation
     if (cut)
       result.warnings.push_back("part '" + assembly.parts[static_cast<std::size_t>(k)].name + "': context cut to the " +
                                 std::to_string(options.max_context) + " nearest parts (--max-context)");
-    const std::uint64_t subsets = std::uint64_t{1} << result.contexts.back().size();
-    for (std::uint64_t s = 0; s < subsets; ++s) jobs.push_back({k, s, false});
+    for (std::uint64_t s : reachable_subsets(k, static_cast<int>(assembly.base_index()), result.contexts.back()))
+      jobs.push_back({k, s, false});
   }
   for (int k = 0; k < static_cast<int>(assembly.parts.size()); ++k) jobs.push_back({k, 0, true});
   return jobs;
@@ -545,6 +571,7 @@ relations::MotionData motion_data(std::size_t n, const std::vector<std::vector<i
         c.detail.policy = p->policy_file;
         c.detail.pick_policy = picks[k][g].policy_file;
         c.detail.transport_policy = t.policy_file;
+        c.detail.insertion = p->insertion;
         candidates.push_back(std::move(c));
       }
       const std::optional<double> entry_transport = best_us(usable);

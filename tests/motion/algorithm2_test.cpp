@@ -63,21 +63,22 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
   EXPECT_EQ(r.contexts[P], (std::vector<int>{B, C}));
   EXPECT_EQ(r.contexts[C], (std::vector<int>{}));
   EXPECT_EQ(r.contexts[B], (std::vector<int>{P}));
-  EXPECT_EQ(r.plans.size(), 2u + 4u + 1u);
+  // Every order starts with the base B, so B goes in alone and P only into subsets holding B:
+  // 1 + 2 + 1 plans, none of P into {} or {C}.
+  EXPECT_EQ(r.plans.size(), 1u + 2u + 1u);
+  EXPECT_THROW(plan_of(r, P, {C}), std::logic_error);
+  EXPECT_THROW(plan_of(r, B, {P}), std::logic_error);
   EXPECT_TRUE(plan_of(r, P, {B}).solved);
-  EXPECT_TRUE(plan_of(r, P, {C}).solved);       // no pocket: P starts 5 mm up, below C
   EXPECT_FALSE(plan_of(r, P, {B, C}).solved);   // the start pose (P 23.5 mm up) is inside the cap
   EXPECT_TRUE(plan_of(r, C, {}).solved);
 
   EXPECT_TRUE(testing::placeable(r.motion, P, {B}));
   EXPECT_FALSE(testing::placeable(r.motion, P, {B, C}));  // X^mf (strict eq. 2) forbids B, C, P
   EXPECT_TRUE(testing::placeable(r.motion, C, {B, P}));
-  // P into {C} alone is solved, but every grasp of P that also fits its tray hits the cap at the
-  // assembled pose (SPEC 5.2: the tray check drops the rest), so its transport into {C} is not
-  // planned and not even pairwise may C precede P.
+  // Every grasp of P that also fits its tray hits the cap at the assembled pose (SPEC 5.2: the
+  // tray check drops the rest), so not even pairwise may C precede P.
   ASSERT_FALSE(r.grasps[P].empty());
   for (const GraspClass& g : r.grasps[P]) EXPECT_TRUE(g.blockers[0] >> C & 1U);
-  EXPECT_EQ(plan_of(r, P, {C}).transports.front().why, "transport: a present part blocks the grasp (C)");
   EXPECT_EQ(r.motion.feasible(C, P), 0);
   EXPECT_EQ(r.motion.feasible(B, P), 1);
   // Picking and transport (SPEC 5.8) planned per grasp class: RRT-Connect solves them in the
@@ -103,15 +104,12 @@ TEST(Algorithm2, ACapOverTheBlockForbidsPlacingTheCapFirst) {
   // RRT-family plans score 1 (SPEC 5.7) in every task; P into {B} has a transport score.
   EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].pick, 1.0);
   EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].transport, 1.0);
-  EXPECT_EQ(r.motion.uncertainty[P].assembly[1].transport, std::optional<double>(1.0));
-  EXPECT_FALSE(r.motion.uncertainty[P].assembly[2].transport);  // into {C}: no transport solved
   // Uncertainty entries: one per solved plan in subset order, RRT-family plans score US = 1
-  // (SPEC 5.7). P: {}, {B}, {C}; {B, C} failed.
-  ASSERT_EQ(r.motion.uncertainty[P].assembly.size(), 3u);
-  EXPECT_EQ(r.motion.uncertainty[P].assembly[0].with, (relations::PartMask{0u}));
-  EXPECT_EQ(r.motion.uncertainty[P].assembly[1].with, (relations::PartMask{1u << B}));
-  EXPECT_EQ(r.motion.uncertainty[P].assembly[2].with, (relations::PartMask{1u << C}));
-  EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].assembly[1].score, 1.0);
+  // (SPEC 5.7). P: {B}; {B, C} failed.
+  ASSERT_EQ(r.motion.uncertainty[P].assembly.size(), 1u);
+  EXPECT_EQ(r.motion.uncertainty[P].assembly[0].transport, std::optional<double>(1.0));
+  EXPECT_EQ(r.motion.uncertainty[P].assembly[0].with, (relations::PartMask{1u << B}));
+  EXPECT_DOUBLE_EQ(r.motion.uncertainty[P].assembly[0].score, 1.0);
 }
 
 TEST(Algorithm2, ThePlanSaysWhichMotionSetEachStepUsesAndWhatBlocksOne) {
@@ -252,6 +250,12 @@ TEST(Algorithm2, AShaftFreeBothWaysThroughItsHubComesFromTheSideItsGripperHolds)
   ASSERT_TRUE(free_along(relations, 1, {0}, Eigen::Vector3d::UnitZ()));
   const Algorithm2Result r = run_algorithm2(a, relations, default_cell(a), testing::quick_options(2));
   EXPECT_TRUE(testing::placeable(r.motion, 1, {0})) << r.motion.reasons[1];
+  // The sets say the way the shaft came in (down), which plan.json's steps report.
+  ASSERT_FALSE(r.motion.set_details[1].empty());
+  for (const relations::MotionData::SetDetail& d : r.motion.set_details[1]) {
+    ASSERT_TRUE(d.insertion);
+    EXPECT_LT(d.insertion->z(), -0.999);
+  }
 }
 
 TEST(Algorithm2, ANutWithAModelledHelicalThreadIsPlacedWhereItsThreadEngages) {
@@ -266,6 +270,82 @@ TEST(Algorithm2, ANutWithAModelledHelicalThreadIsPlacedWhereItsThreadEngages) {
   EXPECT_NEAR(task.thread_length, 20.0, 0.1);  // the threads' span: the rod's, z 0..20, holds the nut's
   const Algorithm2Result r = run_algorithm2(a, relations, default_cell(a), testing::quick_options(2));
   EXPECT_TRUE(testing::placeable(r.motion, 1, {0})) << r.motion.reasons[1];
+}
+
+TEST(Algorithm2, ARoundNutScrewedUpOntoAStudLiesUpsideDownInItsTrayAndIsPlaced) {
+  // realcad/cosmetic_thread: a round nut (labelled graspable: the gripper takes it), r 6.8..12,
+  // z 27..40, screwed up from below against the head (z 40..48) of a stud standing on z = 0. As
+  // assembled it rose 8 mm above its 5 mm pocket, its pocket kept 15 mm beside it and every grasp
+  // met the tray or the table; lying as assembled, its grasps from above in the tray came down
+  // past the head at the assembled pose. Now its pocket leaves the open fingers room (25 mm) and
+  // it lies upside down, its insertion direction +z down: the grasps from above in the tray come
+  // from below in A, where the stud points up with its head on the fixture (placement 1, turned
+  // over), so the one order, stud then nut, is available.
+  const geometry::Assembly a =
+      geometry::load_assembly(std::filesystem::path(ASMPLAN_BINARY_DIR) / "datasets" / "realcad" / "cosmetic_thread" / "assembly.json");
+  relations::RelationSet rs = relations::analyze(a, {});
+  constexpr int stud = 0, nut = 1;
+  ASSERT_GT(removal_direction(rs, nut, {stud}).dot(-Eigen::Vector3d::UnitZ()), 0.999);
+  const Cell cell = default_cell(a, rs);
+  Eigen::Isometry3d T_TA;
+  const Tray& tray = cell.trays[static_cast<std::size_t>(cell.tray_of("B", &T_TA))];
+  EXPECT_NEAR((T_TA.linear() * Eigen::Vector3d::UnitZ()).z(), -1.0, 1e-12);
+  EXPECT_NEAR(tray.pocket.x(), 24.0 + 2 * 25.0, 1e-6);  // the nut's 24 mm across its 48 facets' corners
+  EXPECT_NEAR(tray.pocket.z(), 5.0, 1e-9);
+  const Algorithm2Result r = run_algorithm2(a, rs, cell, testing::quick_options(2));
+  ASSERT_FALSE(r.motion.set_details[nut].empty()) << r.motion.reasons[nut];
+  for (const relations::MotionData::SetDetail& d : r.motion.set_details[nut]) EXPECT_EQ(d.placement, 1);
+  rs.motion = r.motion;
+  const sequencing::AssemblyProblem problem(rs, {sequencing::Feasibility::strict, {sequencing::ObjectiveKind::difficulty}});
+  EXPECT_LE(problem.evaluate({stud, nut}).violation, 0.0);
+}
+
+/// A mesh built along z turned so that its z axis points along +x, then moved by `shift`.
+geometry::Mesh along_x(geometry::Mesh mesh, const Eigen::Vector3d& shift) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (Eigen::Vector3d& v : mesh.vertices) v = R * v + shift;
+  return mesh;
+}
+
+geometry::Part part_of(const std::string& name, geometry::Mesh mesh) {
+  geometry::Part p;
+  p.name = name;
+  p.mesh = std::move(mesh);
+  p.mass = geometry::mass_properties(p.mesh);
+  p.bbox = geometry::bounding_box(p.mesh);
+  return p;
+}
+
+TEST(Algorithm2, ACollarSlidOntoAShaftLiesOnItsShoulderFaceAndCanBePlacedAfterTheShaft) {
+  // step/fixture's shaft collar, generated: a block B (x 0..20) with a bore r 5 along x at z 20, a
+  // shaft S (r 5, x -40..60) through it, a collar C (r 5..9, 6 wide, x -6..0) on S against B's
+  // face x = 0. Lying as assembled, C stood on its rim and the grasps from above in its tray
+  // closed across its faces, which S passes through: every one met S once S was in, and C
+  // touches S, so no order could place it. C goes in along +x (it leaves along -x): it lies on its
+  // face x = 0 with +x down, and is taken across its rim from above, the fingertips short of that
+  // face; at the assembled pose the fingers come along S from -x, past S's free end. (Only the
+  // collar is asserted: S's own grasp class here is a separate matter, see the report.)
+  geometry::Mesh block = datasets::difference(geometry::box({0, -20, 0}, {20, 20, 40}),
+                                              {along_x(geometry::cylinder(5, -1, 21, 48), {0, 0, 20})});
+  geometry::Assembly a;
+  a.parts = {part_of("B", std::move(block)), part_of("S", along_x(geometry::cylinder(5, -40, 60, 48), {0, 0, 20})),
+             part_of("C", along_x(geometry::tube(5, 9, -6, 0, 48), {0, 0, 20}))};
+  a.parts[0].is_base = true;
+  constexpr int block_part = 0, shaft = 1, collar = 2;
+  relations::RelationSet rs = relations::analyze(a, {});
+  ASSERT_LT(removal_direction(rs, collar, {block_part, shaft}).x(), -0.999);
+  const Cell cell = default_cell(a, rs);
+  Eigen::Isometry3d T_TA;
+  ASSERT_GE(cell.tray_of("C", &T_TA), 0);
+  EXPECT_NEAR((T_TA.linear() * Eigen::Vector3d::UnitX()).z(), -1.0, 1e-12);
+  const Algorithm2Result r = run_algorithm2(a, rs, cell, testing::quick_options(2));
+  EXPECT_TRUE(testing::placeable(r.motion, collar, {block_part, shaft})) << r.motion.reasons[collar];
+  // The defect, without removal data (every part taken as put in from above): C stands on its
+  // rim, and no motion set of it allows S in place.
+  const Cell upright = default_cell(a);
+  ASSERT_GE(upright.tray_of("C", &T_TA), 0);
+  EXPECT_TRUE(T_TA.linear().isIdentity(0.0));
+  EXPECT_FALSE(testing::placeable(run_algorithm2(a, rs, upright, testing::quick_options(2)).motion, collar, {block_part, shaft}));
 }
 
 TEST(Algorithm2, TheTasksUseTheGivenContactToleranceAsEpsC) {
