@@ -249,6 +249,26 @@ std::optional<double> tip_depth(double reach, double half_length, double deepest
   return depth;
 }
 
+/// How far the fingers can go along the approach `z` from the contact axis through `middle` (axis
+/// `n`, contacts `width` apart) before meeting a neighbouring part at the assembled pose: the
+/// nearest hit of rays along z from the fingers' footprint (pad_grid raster over the finger width
+/// and thickness beside each contact), mm; infinity when nothing is within `limit`.
+double neighbour_reach(const RayScene& neighbours, const Vector3d& middle, const Vector3d& n, const Vector3d& x,
+                       const Vector3d& z, double width, const GripperSpec& spec, double grid, double limit) {
+  double nearest = std::numeric_limits<double>::infinity();
+  const int across = static_cast<int>(std::ceil(0.5 * spec.finger_width / grid));
+  const int out = static_cast<int>(std::ceil(spec.finger_thickness / grid));
+  for (const double side : {1.0, -1.0})
+    for (int i = -across; i <= across; ++i)
+      for (int j = 0; j <= out; ++j) {
+        const double a = std::clamp(i * grid, -0.5 * spec.finger_width, 0.5 * spec.finger_width);
+        const double b = 0.5 * width + std::min(j * grid, spec.finger_thickness);
+        const RayHit hit = neighbours.closest_hit(Ray{middle + a * x + side * b * n, z, 0.0, limit});
+        if (hit.hit) nearest = std::min(nearest, hit.t);
+      }
+  return nearest;
+}
+
 double distance_to_line(const Vector3d& p, const Vector3d& on_line, const Vector3d& unit) {
   return (p - on_line).cross(unit).norm();
 }
@@ -273,10 +293,13 @@ const char* to_string(Tool tool) { return tool == Tool::gripper ? "gripper" : "s
 
 Tool tool_for(geometry::TaskLabel label) { return geometry::is_threaded(label) ? Tool::screwdriver : Tool::gripper; }
 
-std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options) {
+std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options,
+                                      const std::vector<const geometry::Mesh*>& neighbours) {
   std::vector<Grasp> out;
   const geometry::Mesh& mesh = part.mesh;
   if (mesh.empty()) return out;
+  std::optional<RayScene> around;
+  if (!neighbours.empty()) around.emplace(neighbours);
   const double diagonal = part.bbox.diagonal().norm();
   double area = 0.0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) area += 0.5 * geometry::triangle_normal_scaled(mesh, t).norm();
@@ -316,10 +339,20 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
       const double theta = 2.0 * std::numbers::pi * static_cast<double>(k) / options.rotations;
       approaches[k] = std::cos(theta) * u + std::sin(theta) * v;
       depths[k] = options.depths;
-      const std::optional<double> tip = tip_depth(extent_along(mesh, middle, approaches[k]), half_length, deepest_listed, options);
-      if (!tip) continue;
-      depths[k].push_back(*tip);
-      reach_of_pads = std::max(reach_of_pads, *tip);
+      const double own_reach = extent_along(mesh, middle, approaches[k]);
+      // The fingertips stop short of the part's own far end (a tray floor beyond it) and, at the
+      // assembled pose, short of a neighbour's face nearer than that (a key standing out of its block).
+      std::array<double, 2> reach{own_reach, own_reach};
+      if (around)
+        reach[1] = std::min(own_reach, neighbour_reach(*around, middle, s.n, s.n.cross(approaches[k]), approaches[k], width,
+                                                       gripper.spec(), options.pad_grid, own_reach));
+      for (std::size_t r = 0; r < reach.size(); ++r) {
+        if (r > 0 && reach[r] == reach[0]) continue;
+        const std::optional<double> tip = tip_depth(reach[r], half_length, deepest_listed, options);
+        if (!tip) continue;
+        depths[k].push_back(*tip);
+        reach_of_pads = std::max(reach_of_pads, *tip);
+      }
     }
     const double raster_radius = std::hypot(half_width, half_length + reach_of_pads) + options.pad_grid;
     const PadRaster positive = pad_raster(scene, s.p, s.n, u, v, raster_radius, options.pad_grid, diagonal);
@@ -410,9 +443,10 @@ std::vector<Grasp> screwdriver_poses(const geometry::Part& part, const GraspOpti
   return out;
 }
 
-std::vector<Grasp> grasp_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options) {
+std::vector<Grasp> grasp_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options,
+                                    const std::vector<const geometry::Mesh*>& neighbours) {
   return tool_for(part.label) == Tool::screwdriver ? screwdriver_poses(part, options)
-                                                   : gripper_candidates(part, gripper, options);
+                                                   : gripper_candidates(part, gripper, options, neighbours);
 }
 
 std::string Feasibility::unreachable_reason() const {

@@ -91,14 +91,18 @@ struct Grasp {
  * part frame's axis most perpendicular to n: the frame's axes are among them whenever
  * perpendicular to n) and each depth (`depths`, then the
  * fingertip depth when every listed one leaves the pads' ends less than tip_clearance short of
- * the part's farthest point along z and the pads still reach min_tip_overlap past pq) the pads lie on the faces:
+ * the part's farthest point along z and the pads still reach min_tip_overlap past pq; with
+ * `neighbours`, the other parts at the assembled pose in the same frame, one more fingertip depth
+ * the same way against the nearest neighbour face the fingers' footprint meets along z, when that
+ * is nearer than the part's own far end: a key standing 5 mm out of its block, realcad/tilted_key) the pads lie on the faces:
  * nothing of the part rises more than pad_tolerance above either pad's plane under the pad, and
  * each pad touches at least min_pad_area (raster of pad_grid). T_AG: y = n (the +y pad on p), z
  * the approach, origin on pq's midpoint moved back by the depth along z. Sorted by com_distance,
  * then larger pad_area first, then the pose (each in steps of 0.01 mm or 0.001, so that equal
  * grasps of two tessellations rank alike). Deterministic.
  */
-std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options = {});
+std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options = {},
+                                      const std::vector<const geometry::Mesh*>& neighbours = {});
 
 /**
  * Screwdriver poses of a screw, bolt or nut (SPEC 5.2: along its axis, from the head side): the
@@ -111,8 +115,9 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
  */
 std::vector<Grasp> screwdriver_poses(const geometry::Part& part, const GraspOptions& options = {});
 
-/// A part's candidates with the tool its label asks for.
-std::vector<Grasp> grasp_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options = {});
+/// A part's candidates with the tool its label asks for; `neighbours` as for gripper_candidates.
+std::vector<Grasp> grasp_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options = {},
+                                    const std::vector<const geometry::Mesh*>& neighbours = {});
 
 /// Whether the arm reaches the tool at T_WG (SPEC 5.9): inverse kinematics (motion/reach.hpp),
 /// supplied by the caller; its residual is reported with an unreachable grasp.

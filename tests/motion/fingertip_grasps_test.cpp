@@ -187,5 +187,56 @@ TEST(FingertipGrasps, TheDefaultCellLeavesTheOpenFingersRoomBesideALowPart) {
   EXPECT_GT(feasible, 0);
 }
 
+TEST(FingertipGrasps, AKeyStandingOutOfItsBlockIsTakenWithTheFingertipsAboveTheBlock) {
+  // realcad/tilted_key with square faces: a 20 x 20 key, z -5 .. 45, through a 50 x 50 x 40 block
+  // (z 0 .. 40) with a 20 x 20 hole. Without the block the fingertips end only against the key's own
+  // far end or at a listed depth: coming down (z = -z), the tip lies at c - 20 (depth 0) or c - 8
+  // (depth 12) for a contact axis at height c <= 45, never at 41, or at -4. With the block as a
+  // neighbour one more depth ends them tip_clearance (1 mm) above its top face, at 41, with the
+  // contact axis at least min_tip_overlap above that (c >= 42); from below, at -1.
+  const geometry::Part key = box_part("key", {-10, -10, -5}, {10, 10, 45});
+  const std::vector<geometry::Part> block = {
+      box_part("front", {-25, -25, 0}, {25, -10, 40}), box_part("back", {-25, 10, 0}, {25, 25, 40}),
+      box_part("left", {-25, -10, 0}, {-10, 10, 40}), box_part("right", {10, -10, 0}, {25, 10, 40})};
+  std::vector<const geometry::Mesh*> neighbours;
+  for (const geometry::Part& p : block) neighbours.push_back(&p.mesh);
+  const Gripper gripper;
+  const double half_length = 0.5 * gripper.spec().pad_length;
+  // Fingertip height of the grasps approaching along `down` (-1: from above, +1: from below).
+  const auto tips = [&](const std::vector<Grasp>& grasps, double down) {
+    std::vector<std::pair<double, double>> out;  // (tip height, contact axis height)
+    for (const Grasp& g : grasps) {
+      const Eigen::Vector3d z = g.T_AG.linear().col(2);
+      if (z.z() * down < 1.0 - 1e-9) continue;
+      out.emplace_back(g.T_AG.translation().z() + half_length * z.z(), g.contact_positive.z());
+    }
+    return out;
+  };
+  const std::vector<Grasp> alone = gripper_candidates(key, gripper);
+  const std::vector<Grasp> in_block = gripper_candidates(key, gripper, {}, neighbours);
+  for (const auto& [tip, axis] : tips(alone, -1.0)) EXPECT_GT(std::abs(tip - 41.0), 0.5) << axis;
+  for (const auto& [tip, axis] : tips(alone, 1.0)) EXPECT_GT(std::abs(tip + 1.0), 0.5) << axis;
+  int above = 0, below = 0;
+  for (const auto& [tip, axis] : tips(in_block, -1.0))
+    if (std::abs(tip - 41.0) < 1e-6) {
+      ++above;
+      EXPECT_GE(axis, 42.0 - 1e-6);
+    }
+  for (const auto& [tip, axis] : tips(in_block, 1.0))
+    if (std::abs(tip + 1.0) < 1e-6) {
+      ++below;
+      EXPECT_LE(axis, -2.0 + 1e-6);
+    }
+  EXPECT_GT(above, 0);
+  EXPECT_GT(below, 0);
+  // The grasps of the key alone are all still there.
+  EXPECT_GT(in_block.size(), alone.size());
+  for (const Grasp& g : alone) {
+    bool kept = false;
+    for (const Grasp& h : in_block) kept = kept || (g.T_AG.matrix() - h.T_AG.matrix()).norm() < 1e-9;
+    EXPECT_TRUE(kept);
+  }
+}
+
 }  // namespace
 }  // namespace asmplan::motion

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <tbb/global_control.h>
@@ -128,7 +129,15 @@ TEST(ProductGrasps, TheMotorsFeasibleGraspsChangeWithThePlacement) {
   for (std::size_t k = 0; k < motor.candidates.size(); ++k) {
     if (!motor.feasibility[1][k].feasible()) continue;
     const Eigen::Isometry3d& T_AG = motor.candidates[k].T_AG;
-    EXPECT_NEAR(T_AG.linear().col(2).z(), 0.0, 0.2) << k;
+    // A grasp at a listed depth approaches horizontally; a fingertip grasp whose tips end 1 mm short
+    // of a neighbour's face (GraspOptions::tip_clearance) may come one step of the 16 approach
+    // rotations (22.5 deg) from above.
+    const double depth = (T_AG.inverse() * motor.candidates[k].contact_positive).z();
+    const bool listed = std::abs(depth) < 1e-9 || std::abs(depth - 12.0) < 1e-9;
+    EXPECT_NEAR(T_AG.linear().col(2).z(), 0.0, listed ? 0.2 : std::sin(std::numbers::pi / 8) + 1e-9) << k;
+    if (!listed) {
+      EXPECT_LT(T_AG.linear().col(2).z(), 0.0) << k;
+    }
     EXPECT_GT(T_AG.translation().z(), 64.0 + 13.5 - 1.0) << k;   // fingers (27 wide) above P3's top, z 64
     EXPECT_LT(T_AG.translation().z(), 100.0 - 13.5 + 1.0) << k;  // and below P14's arm, z 100
   }
