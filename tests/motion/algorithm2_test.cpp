@@ -258,6 +258,18 @@ TEST(Algorithm2, AShaftFreeBothWaysThroughItsHubComesFromTheSideItsGripperHolds)
   }
 }
 
+TEST(Algorithm2, ASquareKeyStandingOutOfItsTubeIsPlacedWithItsFingertipsAboveTheTube) {
+  // realcad/tilted_key: a 20 x 20 key, z -5 .. 45, in a 50 x 50 x 40 block's square tube. Only the
+  // key's 5 mm ends stand out of the block, so at the assembled pose the fingers can hold it only
+  // there, their tips 1 mm short of the block's face (the neighbour fingertip depth of
+  // gripper_candidates); before that depth every grasp met the block and the key was never placed.
+  const geometry::Assembly a =
+      geometry::load_assembly(std::filesystem::path(ASMPLAN_BINARY_DIR) / "datasets" / "realcad" / "tilted_key" / "assembly.json");
+  const relations::RelationSet relations = relations::analyze(a, {});
+  const Algorithm2Result r = run_algorithm2(a, relations, default_cell(a), testing::quick_options(2));
+  EXPECT_TRUE(testing::placeable(r.motion, 1, {0})) << r.motion.reasons[1];
+}
+
 TEST(Algorithm2, ANutWithAModelledHelicalThreadIsPlacedWhereItsThreadEngages) {
   // realcad/helical_thread: a round nut (labelled graspable, not nut) on a rod, both with an M16 x 2
   // thread modelled as helical surfaces 0.05 mm apart. Pushed straight, the nut's flanks meet the
