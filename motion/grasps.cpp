@@ -443,6 +443,13 @@ std::vector<Grasp> screwdriver_poses(const geometry::Part& part, const GraspOpti
   return out;
 }
 
+std::vector<const geometry::Mesh*> other_parts(const geometry::Assembly& assembly, std::size_t part) {
+  std::vector<const geometry::Mesh*> out;
+  for (std::size_t j = 0; j < assembly.parts.size(); ++j)
+    if (j != part && !assembly.parts[j].mesh.empty()) out.push_back(&assembly.parts[j].mesh);
+  return out;
+}
+
 std::vector<Grasp> grasp_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options,
                                     const std::vector<const geometry::Mesh*>& neighbours) {
   return tool_for(part.label) == Tool::screwdriver ? screwdriver_poses(part, options)

@@ -115,6 +115,10 @@ std::vector<Grasp> gripper_candidates(const geometry::Part& part, const Gripper&
  */
 std::vector<Grasp> screwdriver_poses(const geometry::Part& part, const GraspOptions& options = {});
 
+/// The meshes of every part of `assembly` other than `part` (empty ones left out), at their
+/// assembled poses: the `neighbours` of a part's candidates in the complete product (SPEC 5.8).
+std::vector<const geometry::Mesh*> other_parts(const geometry::Assembly& assembly, std::size_t part);
+
 /// A part's candidates with the tool its label asks for; `neighbours` as for gripper_candidates.
 std::vector<Grasp> grasp_candidates(const geometry::Part& part, const Gripper& gripper, const GraspOptions& options = {},
                                     const std::vector<const geometry::Mesh*>& neighbours = {});

@@ -132,12 +132,9 @@ ProductGrasps product_grasps(const geometry::Assembly& assembly, const Cell& cel
   parallel::Jobs candidates;
   candidates.count = parts.size();
   for (const std::size_t p : parts) candidates.cost.push_back(static_cast<double>(assembly.parts[p].mesh.triangles.size()));
+  // The other parts at their assembled poses: a fingertip grasp may end short of a neighbour's face.
   candidates.run = [&](std::size_t i) {
-    // The other parts at their assembled poses: a fingertip grasp may end short of a neighbour's face.
-    std::vector<const geometry::Mesh*> neighbours;
-    for (std::size_t j = 0; j < assembly.parts.size(); ++j)
-      if (j != parts[i] && !assembly.parts[j].mesh.empty()) neighbours.push_back(&assembly.parts[j].mesh);
-    return encode_candidates(grasp_candidates(assembly.parts[parts[i]], gripper, options.grasp, neighbours));
+    return encode_candidates(grasp_candidates(assembly.parts[parts[i]], gripper, options.grasp, other_parts(assembly, parts[i])));
   };
   const std::vector<std::string> found = parallel::distribute(candidates);
   for (std::size_t i = 0; i < parts.size(); ++i) result.parts[i].candidates = decode_candidates(found[i]);

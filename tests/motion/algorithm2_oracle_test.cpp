@@ -56,10 +56,15 @@ TEST(Algorithm2Oracle, TrialsFindTheEnumeratedBestOrderWithThreeObjectives) {
   // P is taken from above, where the cap meets the fingers once it is in place, or from the side
   // by a tilted grasp whose palm (170 mm across the closing direction) spans the post Q: every
   // grasp class of P is blocked by C or by Q, and Q precedes C, so P precedes C. With P, Q and R
-  // in, C comes last: the 3! orders of P, Q, R.
+  // in, C comes last: the 3! orders of P, Q, R. R, beside the cap, is also taken with C in place:
+  // from above and 22.5 deg off vertical, leaning away from C, its fingertips 1 mm short of B (the
+  // fingertip depth against a neighbour, motion/grasps): R comes last after P, Q, C as well, 2 more.
   ASSERT_FALSE(r.grasps[1].empty());
   for (const GraspClass& g : r.grasps[1]) EXPECT_NE(g.blockers[0] & ((1u << 3) | (1u << 2)), 0u);
-  EXPECT_EQ(available, 6);
+  bool r_with_c = false;
+  for (const GraspClass& g : r.grasps[4]) r_with_c = r_with_c || (g.blockers[0] & (1u << 3)) == 0;
+  EXPECT_TRUE(r_with_c);
+  EXPECT_EQ(available, 6 + 2);
 
   sequencing::TrialOptions trials;
   trials.trials = 8;
