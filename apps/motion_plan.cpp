@@ -68,9 +68,13 @@ void validate(const PlanOptions& o) {
   if (!known) throw InputError("--planner: unknown planner \"" + o.planner + "\"");
 }
 
-/// The part's grasp --grasp among its candidates (motion/grasps.hpp, best quality first).
-motion::Grasp chosen_grasp(const PlanOptions& o, const geometry::Part& part, const motion::Cell& cell) {
-  const std::vector<motion::Grasp> candidates = motion::grasp_candidates(part, motion::Gripper(cell.gripper));
+/// The part's grasp --grasp among its candidates (motion/grasps.hpp, best quality first), with
+/// every other part as a neighbour as motion::product_grasps makes them: the same list, so the
+/// index is that of `asm-motion grasps` and Algorithm 2.
+motion::Grasp chosen_grasp(const PlanOptions& o, const geometry::Assembly& assembly, int moving, const motion::Cell& cell) {
+  const auto index = static_cast<std::size_t>(moving);
+  const std::vector<motion::Grasp> candidates =
+      motion::grasp_candidates(assembly.parts[index], motion::Gripper(cell.gripper), {}, motion::other_parts(assembly, index));
   if (static_cast<std::size_t>(o.grasp) >= candidates.size())
     throw InputError("--grasp: part \"" + o.part + "\" has " + std::to_string(candidates.size()) + " grasp candidates, no " +
                      std::to_string(o.grasp));
@@ -91,7 +95,7 @@ motion::PlanningProblem task_problem(const PlanOptions& o, const geometry::Assem
   const motion::AssemblyTaskOptions assembly_options = motion::subassembly_task_options(relations, moving, with, eps_c);
   if (o.task == "assembly") return motion::assembly_task(assembly, moving, present, assembly_options, world);
   const motion::Cell cell = motion::default_cell(assembly, relations);
-  const motion::Grasp grasp = chosen_grasp(o, assembly.parts[static_cast<std::size_t>(moving)], cell);
+  const motion::Grasp grasp = chosen_grasp(o, assembly, moving, cell);
   motion::ToolTaskOptions tool_options;
   tool_options.eps_c = eps_c;
   if (o.task == "pick") return motion::pick_task(assembly, cell, moving, grasp, tool_options, world);

@@ -68,12 +68,13 @@ TEST_F(MotionCli, GraspsFileAndTableAgree) {
     EXPECT_GT(feasible[0], 0) << part["name"] << " in its tray";
   }
   // The gripper spans the motor (datasets/chainsaw/README.md) between opposite faces: across its
-  // body, flange or boss (diameters 52, 64, 40, as 48-gons a little less), end to end (70) or
-  // across the flange (6).
+  // body, flange or boss (diameters 52, 64, 40, as 48-gons a little less), end to end (70), across
+  // the flange (6), or from the flange's underside to the top (z 50..100) at a fingertip depth that
+  // ends the pads 1 mm short of a neighbour's face (motion/grasps).
   for (const json& grasp : g["parts"][0]["grasps"]) {
     const double w = grasp["width"].get<double>();
     const bool known = std::abs(w - 52.0) < 1.0 || std::abs(w - 64.0) < 1.0 || std::abs(w - 40.0) < 1.0 ||
-                       std::abs(w - 70.0) < 1e-6 || std::abs(w - 6.0) < 1e-6;
+                       std::abs(w - 70.0) < 1e-6 || std::abs(w - 6.0) < 1e-6 || std::abs(w - 50.0) < 1e-6;
     EXPECT_TRUE(known) << w;
   }
 }
